@@ -49,7 +49,8 @@ LQ_API void lq_quatd_to_axis_angle(lq_quatd q, lq_vec3d *axis, double *angle);
 /* The rotation vector r = θ n (SciPy's from_rotvec): exp of the pure
  * quaternion r/2. r = 0 gives the identity; accurate for small |r| (a
  * series below |r| = 0.01, full relative precision down to subnormals).
- * NaN or infinite r: NaN.
+ * NaN or infinite r, or a finite r whose length overflows (beyond the
+ * largest finite number): NaN.
  * Accuracy (float, measured): 4 u. */
 LQ_API lq_quatf lq_quatf_from_rotvec(lq_vec3f r);
 LQ_API lq_quatd lq_quatd_from_rotvec(lq_vec3d r);

@@ -23,7 +23,8 @@ LQ_BEGIN_DECLS
  * (|v|⁴ < ε) uses the series 1 − |v|²/6 of sin|v|/|v|, so the result is
  * exact to rounding near 0. Overflow of e^w gives infinite components but
  * keeps zero components zero (exp((1000, 0, 0, 0)) = (inf, 0, 0, 0));
- * NaN or infinite v gives NaN.
+ * NaN or infinite v gives NaN, and so does a finite v whose length is
+ * beyond the largest finite number (its angle is not representable).
  * Accuracy (float, measured): 5 u for |v| ≤ π/2, 14 u up to 2π (absolute
  * in the angle: float |v| is rounded before sin/cos).
  */
@@ -69,7 +70,9 @@ LQ_API lq_quatd lq_quatd_pow(lq_quatd q, double t);
  * flipped) bit for bit. t outside [0, 1] extrapolates along the same great
  * circle, however small the angle. Never NaN for finite input: identical
  * inputs, opposite signs (a, −a), nearly identical and nearly opposite
- * inputs, a·b rounding above 1, all give a unit result.
+ * inputs, a·b rounding above 1, all give a unit result. (The one limit:
+ * when the phase (t − ½)·Ω overflows, which needs |t| > 1e38 in float or
+ * 1e307 in double, the result is NaN.)
  * Method: the angle is Ω = 2·atan2(|b − a|, |a + b|) (never acos(a·b)),
  * and the arc is evaluated about the midpoint, r = cos((t − ½)Ω) m +
  * sin((t − ½)Ω) n with m ∝ a + b and n ∝ b − a made orthonormal — equal to
@@ -84,7 +87,9 @@ LQ_API lq_quatd lq_quatd_pow(lq_quatd q, double t);
  * Non-unit inputs: a and b are used as given when |q|² is within 4ε of 1
  * (so unit input keeps its bits at the endpoints), otherwise replaced by
  * q/|q| first — the endpoints are then a/|a| and ±b/|b|; zero input is
- * treated as the identity. NaN input, or t NaN or infinite, gives NaN.
+ * treated as the identity. NaN input, or t NaN or infinite, gives NaN —
+ * except at t = 0 and t = 1 exactly, which return that endpoint whatever
+ * the other input holds (NaN included, as C's pow(x, 0) = 1).
  * Accuracy (float vs double, measured): 4.5 u.
  */
 LQ_API lq_quatf lq_quatf_slerp(lq_quatf a, lq_quatf b, float t);
@@ -111,7 +116,8 @@ LQ_API lq_quatd lq_quatd_slerp_long(lq_quatd a, lq_quatd b, double t);
  * result is measured within 1.6 ε of slerp's great circle), non-constant
  * speed, cheaper. Exact endpoints (t = 0 → a/|a|, t = 1 → b'/|b'|, both
  * by lq_quat?_normalize). If the blend passes through zero (only possible
- * for t outside [0, 1]) the result is the identity. NaN input gives NaN.
+ * for t outside [0, 1]) the result is the identity. NaN input gives NaN,
+ * except at t = 0 and t = 1, which depend only on that endpoint (as slerp).
  * Accuracy (float vs double, measured): 3.5 u.
  */
 LQ_API lq_quatf lq_quatf_nlerp(lq_quatf a, lq_quatf b, float t);

@@ -264,10 +264,32 @@ static Q LOCAL(shepperd)(M3 m)
     return q;
 }
 
+/* The largest |entry| of m. */
+static R LOCAL(m3_max_abs)(const M3 *m)
+{
+    R big = RC(0.0);
+    int i, j;
+    for (i = 0; i < 3; ++i)
+        for (j = 0; j < 3; ++j)
+            big = RFMAX(big, RFABS(m->m[i][j]));
+    return big;
+}
+
 Q M3F(to_quat)(M3 m)
 {
+    R big;
+    int i, j;
     if (!LOCAL(finite_m3)(&m))
         return LOCAL(q_nan)();
+    /* A rotation has entries in [−1, 1]. Far larger ones (not a rotation:
+     * any nearby rotation will do, as documented) are scaled down first
+     * so that the trace and the off-diagonal sums cannot overflow; a
+     * rotation keeps its bits. */
+    big = LOCAL(m3_max_abs)(&m);
+    if (big > RC(4.0))
+        for (i = 0; i < 3; ++i)
+            for (j = 0; j < 3; ++j)
+                m.m[i][j] /= big;
     return LOCAL(q_canonical_sign)(QF(normalize)(LOCAL(shepperd)(m)));
 }
 
@@ -287,14 +309,19 @@ Q M3F(to_quat)(M3 m)
  */
 Q M3F(to_quat_orthonormalize)(M3 m)
 {
-    double a[3][3], k[4][4], v[4];
+    double a[3][3], k[4][4], v[4], big;
     int i, j, conv;
     Q q;
     if (!LOCAL(finite_m3)(&m))
         return LOCAL(q_nan)();
+    /* K is linear in m, so its eigenvectors are those of m/|m|max: the
+     * scaling keeps the sums below from overflowing for huge double input. */
+    big = (double)LOCAL(m3_max_abs)(&m);
+    if (!(big > 1.0))
+        big = 1.0;
     for (i = 0; i < 3; ++i)
         for (j = 0; j < 3; ++j)
-            a[i][j] = (double)m.m[i][j];
+            a[i][j] = (double)m.m[i][j] / big;
     k[0][0] = a[0][0] + a[1][1] + a[2][2];
     k[1][1] = a[0][0] - a[1][1] - a[2][2];
     k[2][2] = a[1][1] - a[0][0] - a[2][2];

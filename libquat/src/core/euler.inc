@@ -216,8 +216,12 @@ static lq_status LOCAL(to_euler_impl)(Q q, lq_euler conv, R angles[3], int *gimb
     /* The method is scale-free; rescaling input far from unit length
      * keeps w ± q_j from overflowing near R_MAX and the sums of tiny
      * input in the normal range. */
-    if (n < RC(0.5) || n > RC(2.0))
-        q = QF(make)(q.w / n, q.x / n, q.y / n, q.z / n);
+    if (n < RC(0.5) || n > RC(2.0)) {
+        /* By the largest component, not by n: |q| itself overflows when
+         * the components are near R_MAX. */
+        R big = RFMAX(RFMAX(RFABS(q.w), RFABS(q.x)), RFMAX(RFABS(q.y), RFABS(q.z)));
+        q = QF(make)(q.w / big, q.x / big, q.y / big, q.z / big);
+    }
     if (lq_euler_is_intrinsic(conv)) {
         LOCAL(extract)(q, ax[2], ax[1], ax[0], 1, e, info);
         angles[0] = e[2];

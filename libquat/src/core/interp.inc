@@ -48,6 +48,19 @@ Q QF(log)(Q q)
             return QF(make)(lw, R_PI, RC(0.0), RC(0.0));
         return QF(make)(lw, RC(0.0), RC(0.0), RC(0.0));
     }
+    if (vn < R_MIN_NORMAL && !(q.w > RC(0.0) && vn < q.w)) {
+        /* Subnormal |v| with w <= |v| (q near −1, or q itself subnormal):
+         * atan2(|v|, w)/|v| would overflow to infinity (π/1e-320), so the
+         * direction v/|v| (each ratio at most 1) is formed first. */
+        /* The direction is taken from v scaled by 2^25 (float) or 2^54
+         * (double), exact for subnormals, since a subnormal |v| itself
+         * has too few digits to divide by. */
+        R a = RATAN2(vn, q.w);
+        R s = R_IS_FLOAT ? RC(33554432.0) : RC(18014398509481984.0);
+        Q d = QF(make)(RC(0.0), q.x * s, q.y * s, q.z * s);
+        R dn = LOCAL(vec_norm)(d);
+        return QF(make)(lw, (d.x / dn) * a, (d.y / dn) * a, (d.z / dn) * a);
+    }
     if (q.w > RC(0.0) && vn < q.w) {
         /* atan2(|v|, w)/|v| = atan(r)/(r w) with r = |v|/w; for r² < ε the
          * series 1 − r²/3 is exact to rounding (the next term is r⁴/5) and
