@@ -32,7 +32,7 @@ endfunction()
 # A tier directory with its own CMakeLists.txt sets itself up (data files,
 # extra targets); otherwise every test_*.cpp in it becomes one executable
 # labelled with the tier's name.
-foreach(tier unit property oracle golden seed peerbugs simd api examples app verify viewer fuzz)
+foreach(tier unit property oracle golden seed peerbugs stress simd api examples app verify viewer fuzz)
     set(_dir ${CMAKE_CURRENT_SOURCE_DIR}/${tier})
     if(EXISTS ${_dir}/CMakeLists.txt)
         add_subdirectory(${tier})
