@@ -28,7 +28,7 @@ constexpr std::size_t kMaxN = 3 * kMaxWidth + 3;
 
 // Every ISA in lq_isa_supported(), each forced and checked to be active
 // while fn runs. Restores the ISA that was active before. Fails the test
-// on an x86-64 host if no SIMD ISA was exercised.
+// on an x86-64 or AArch64 host if no SIMD ISA was exercised.
 inline void for_each_isa(const std::function<void(lq_isa)> &fn)
 {
     const lq_isa before = lq_isa_active();
@@ -46,8 +46,8 @@ inline void for_each_isa(const std::function<void(lq_isa)> &fn)
             ++simd_runs;
     }
     ASSERT_EQ(lq_isa_force(before), LQ_OK);
-#if defined(__x86_64__) && !defined(LQ_TEST_SCALAR_ONLY)
-    EXPECT_GT(simd_runs, 0) << "no SIMD ISA was exercised on an x86-64 host";
+#if (defined(__x86_64__) || defined(__aarch64__)) && !defined(LQ_TEST_SCALAR_ONLY)
+    EXPECT_GT(simd_runs, 0) << "no SIMD ISA was exercised on an x86-64 or AArch64 host";
 #else
     (void)simd_runs;
 #endif

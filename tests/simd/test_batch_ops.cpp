@@ -6,8 +6,14 @@
 //
 // Bound: the batch kernels are bit-identical to the scalar core (same
 // operations in the same rounding; kernels.inc), so every number must
-// match exactly (NaN matching any NaN). Padding between strided output
-// elements must be left untouched.
+// match exactly (NaN matching any NaN), except under a SIMD ISA (polynomial
+// atan/sin/cos, batch.h) slerp, each component within 4ε·(1 + 2|t − ½|) of
+// the scalar core's, from_euler, within 4ε (of q or, where |w| <= 4ε, of
+// −q), and double angular_distance, within 4ε relative; NaN where the core
+// gives NaN. Padding
+// between strided output elements must be left untouched.
+#include <type_traits>
+
 #include "simd_support.h"
 
 namespace {
@@ -26,6 +32,12 @@ template <class T> struct AosOp {
     bool out_packed = false; // the op has no output stride
     int inplace_with = -1;   // input the output may coincide with, or -1
     bool has_t = false;
+    // > 0: under a SIMD ISA, components may differ from the scalar core by
+    // tol·ε·(1 + 2|t − ½|) (absolute; unit results) instead of not at all.
+    double tol = 0;
+    bool tol_grows_with_t = true; // the (1 + 2|t − ½|) factor applies
+    bool sign_free = false;       // q and −q both accepted where |w| <= the bound
+    bool tol_relative = false;    // the bound is scaled by |scalar result|
     std::function<lq_status(const T *const *, const std::size_t *, const T *, T *, std::size_t, std::size_t)> batch;
     std::function<void(const T *const *, T, T *)> scalar;
 };
@@ -49,6 +61,8 @@ template <class T> T gen_t(std::mt19937_64 &g, std::size_t i, int kind)
         return T(0);
     if (i % 19 == 4)
         return T(1);
+    if (i % 29 == 7) // extrapolation far outside the segment
+        return i % 2 ? T(-37.5) : T(41.25);
     if (lq::simd::is_special_lane(i) && (kind == lq::simd::kNaN || kind == lq::simd::kPosInf))
         return lq::simd::special_value<T>(kind);
     return static_cast<T>(lq::test::uniform(g, -0.5, 1.5));
@@ -57,7 +71,7 @@ template <class T> T gen_t(std::mt19937_64 &g, std::size_t i, int kind)
 template <class T> void run_op(const AosOp<T> &op)
 {
     SCOPED_TRACE("op " + op.name);
-    lq::simd::for_each_isa([&](lq_isa) {
+    lq::simd::for_each_isa([&](lq_isa isa) {
         for (int kind = 0; kind < lq::simd::kSpecialCount; ++kind) {
             for (std::size_t n = 0; n <= kMaxN; ++n) {
                 for (std::size_t mis = 0; mis < 2; ++mis) {
@@ -92,8 +106,28 @@ template <class T> void run_op(const AosOp<T> &op)
                             const T *ptrs[2] = {in[0].data(), op.n_in > 1 ? in[1].data() : nullptr};
                             lq_status s = op.batch(ptrs, st, t.data(), out, os, n);
                             ASSERT_EQ(s, LQ_OK) << "n=" << n;
+                            const bool approx = op.tol > 0 && isa != LQ_ISA_SCALAR;
+                            auto bound_of = [&](std::size_t e) {
+                                const double dt = op.tol_grows_with_t ? std::fabs(static_cast<double>(t[e]) - 0.5) : 0.0;
+                                return op.tol * std::numeric_limits<T>::epsilon() * (1 + 2 * dt);
+                            };
+                            if (approx && op.sign_free) {
+                                // Near w = 0 the canonical sign is decided by rounding.
+                                for (std::size_t e = 0; e < n; ++e) {
+                                    T *x = expect.data() + e * oe;
+                                    if (std::fabs(static_cast<double>(x[0])) <= bound_of(e) && out[e * oe] * x[0] < 0)
+                                        for (std::size_t c = 0; c < oe; ++c)
+                                            x[c] = -x[c];
+                                }
+                            }
                             for (std::size_t k = 0; k < n * oe; ++k) {
-                                if (!lq::simd::same_value(out[k], expect.data()[k])) {
+                                bool good = lq::simd::same_value(out[k], expect.data()[k]);
+                                if (!good && approx) {
+                                    const double bound =
+                                        bound_of(k / oe) * (op.tol_relative ? std::fabs(static_cast<double>(expect.data()[k])) : 1.0);
+                                    good = std::fabs(static_cast<double>(out[k]) - static_cast<double>(expect.data()[k])) <= bound;
+                                }
+                                if (!good) {
                                     FAIL() << "n=" << n << " misaligned=" << mis << " padded=" << pad
                                            << " in-place=" << ip << " lanes=" << lq::simd::special_name(kind)
                                            << ": number " << k << " (element " << k / oe << ") is " << out[k]
@@ -263,6 +297,7 @@ template <class T> void run_quat_ops()
         op.gen[1] = quat_gen<T>();
         op.has_t = true;
         op.inplace_with = 1;
+        op.tol = slerp ? 4 : 0;
         op.batch = [slerp](const T *const *in, const std::size_t *st, const T *t, T *o, std::size_t os, std::size_t n) {
             return slerp ? Api<T>::slerp(in[0], st[0], in[1], st[1], t, o, os, n)
                          : Api<T>::nlerp(in[0], st[0], in[1], st[1], t, o, os, n);
@@ -349,6 +384,9 @@ template <class T> void run_conversion_ops()
         op.batch = [conv](const T *const *in, const std::size_t *st, const T *, T *o, std::size_t os, std::size_t n) {
             return Api<T>::from_euler(in[0], st[0], conv, o, os, n);
         };
+        op.tol = 4;
+        op.tol_grows_with_t = false;
+        op.sign_free = true;
         op.scalar = [conv](const T *const *in, T, T *o) { stq(o, lq::simd::core_from_euler(in[0], conv)); };
         run_op(op);
     }
@@ -364,6 +402,11 @@ template <class T> void run_conversion_ops()
             return Api<T>::angdist(in[0], st[0], in[1], st[1], o, n);
         };
         op.scalar = [](const T *const *in, T, T *o) { *o = lq::simd::core_angdist(ldq(in[0]), ldq(in[1])); };
+        if (std::is_same<T, double>::value) {
+            op.tol = 4;
+            op.tol_grows_with_t = false;
+            op.tol_relative = true;
+        }
         run_op(op);
     }
 }

@@ -10,6 +10,10 @@
 #ifndef LQ_ISA_REPORT
 #  error "LQ_ISA_REPORT (path of the helper) is set by tests/simd/CMakeLists.txt"
 #endif
+// A cross build's emulator command (quoted words and a trailing space).
+#ifndef LQ_ISA_REPORT_RUNNER
+#  define LQ_ISA_REPORT_RUNNER ""
+#endif
 
 namespace {
 
@@ -22,7 +26,7 @@ struct Report {
 Report run_with(const char *value)
 {
     std::string cmd = value ? std::string("LIBQUAT_ISA='") + value + "' " : std::string("env -u LIBQUAT_ISA ");
-    cmd += std::string("'") + LQ_ISA_REPORT + "' 2>&1";
+    cmd += std::string(LQ_ISA_REPORT_RUNNER) + "'" + LQ_ISA_REPORT + "' 2>&1";
     Report r;
     FILE *p = popen(cmd.c_str(), "r");
     if (!p)

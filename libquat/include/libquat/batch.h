@@ -35,15 +35,22 @@
  * included (zero, NaN, infinite, non-unit): the batch result for a lane
  * never depends on its neighbours.
  * Accuracy: every ISA returns the scalar core's result bit for bit (NaN
- * payloads aside), measured by tests/simd over every supported ISA. With
- * LQ_ISA_SCALAR that is by construction (a loop over the core); the SIMD
+ * payloads aside; slerp, from_euler and double angular_distance under a
+ * SIMD ISA are the exceptions, see there), measured by tests/simd over every supported
+ * ISA. The
  * kernels repeat the core's operations in its order and rounding (plain
  * multiplies and adds, correctly rounded sqrt and divide, no fused
- * multiply-add), and send every lane that would take another branch of
- * the scalar function (a norm outside [smallest normal, max], a non-finite
- * input, t exactly 0 or 1 in nlerp) through the scalar core. Ops marked
- * "SIMD" below have SIMD kernels; the others run the scalar kernel under
- * every ISA for now.
+ * multiply-add, in AVX2 and AVX-512 too), and send every lane that would
+ * take another branch of the scalar function (a norm outside [smallest
+ * normal, max], a non-finite input, t exactly 0 or 1 in nlerp, a matrix
+ * entry outside [−4, 4] in mat3_to_quat) through the scalar core.
+ * LQ_ISA_SCALAR runs the same kernels one element wide (inlined plain C)
+ * or loops over the core. Ops marked "SIMD" below have SIMD kernels; the
+ * others run the scalar kernel under every ISA for now.
+ * Speed: packed arrays (stride 0 or the element size) are transposed to
+ * SoA with shuffles; other strides are gathered number by number.
+ * Rotating a large packed array (8 MiB of output or more) into a separate
+ * one writes it with streaming stores, past the cache.
  *
  * Thread safety: reentrant; the only shared state is the active kernel
  * table (dispatch.h), read once per call.
@@ -100,7 +107,7 @@ LQ_API lq_status lq_batchf_rotate_each_soa(lq_quatf_csoa q, lq_vec3f_csoa v, lq_
 LQ_API lq_status lq_batchd_rotate_each_soa(lq_quatd_csoa q, lq_vec3d_csoa v, lq_vec3d_soa out, size_t n);
 
 /* out[i] = lq_mat4?_transform_point(t, p[i]) (homogeneous divide unless
- * t is affine) and lq_mat4?_transform_dir(t, d[i]). */
+ * t is affine) and lq_mat4?_transform_dir(t, d[i]). SIMD (both). */
 LQ_API lq_status lq_batchf_transform_points(lq_mat4f t, const float *p, size_t p_stride, float *out,
                                             size_t out_stride, size_t n);
 LQ_API lq_status lq_batchd_transform_points(lq_mat4d t, const double *p, size_t p_stride, double *out,
@@ -139,7 +146,16 @@ LQ_API lq_status lq_batchd_normalize(const double *q, size_t q_stride, double *o
 /* out[i] = lq_quat?_slerp(a[i], b[i], t[i]) and lq_quat?_nlerp(...):
  * shortest path, every guard of the scalar functions in every lane.
  * nlerp: SIMD (its hemisphere test rounds the dot product as the scalar
- * core does, so a·b near 0 picks the same sign). slerp: scalar kernel. */
+ * core does, so a·b near 0 picks the same sign).
+ * slerp: SIMD, with polynomial atan, sin and cos in place of libm's, so
+ * not bit-identical: each component is within 4ε·(1 + 2|t − ½|) of the
+ * scalar function's (ε = FLT_EPSILON or DBL_EPSILON; measured maximum
+ * 1.5ε·(1 + 2|t − ½|)). The guards are the scalar function's, rounded as
+ * it rounds them: the same hemisphere choice, t exactly 0 or 1 returns its
+ * result bit for bit, and lanes with zero, subnormal, huge or non-finite
+ * input, a == b to within rounding, or |t − ½|·angle above 8192 take the
+ * scalar function itself (bit-identical). LQ_ISA_SCALAR: the scalar
+ * function, bit for bit. */
 LQ_API lq_status lq_batchf_slerp(const float *a, size_t a_stride, const float *b, size_t b_stride,
                                  const float *t, float *out, size_t out_stride, size_t n);
 LQ_API lq_status lq_batchd_slerp(const double *a, size_t a_stride, const double *b, size_t b_stride,
@@ -189,7 +205,7 @@ LQ_API lq_status lq_batchd_to_mat4(const double *q, size_t q_stride, double *out
                                    size_t n);
 
 /* out[i] = lq_mat3?_to_quat(m[i]) (Shepperd, w >= 0; m is 9 numbers
- * row-major). */
+ * row-major). SIMD (Shepperd's pivot chosen per lane). */
 LQ_API lq_status lq_batchf_mat3_to_quat(const float *m, size_t m_stride, float *out, size_t out_stride,
                                         size_t n);
 LQ_API lq_status lq_batchd_mat3_to_quat(const double *m, size_t m_stride, double *out, size_t out_stride,
@@ -197,7 +213,13 @@ LQ_API lq_status lq_batchd_mat3_to_quat(const double *m, size_t m_stride, double
 
 /* out[i] = lq_quat?_from_euler(angles[i], conv). An invalid conv returns
  * LQ_ERR_BAD_CONVENTION and writes nothing (the scalar function would
- * write NaN). */
+ * write NaN). SIMD, with polynomial sin and cos of the half angles in
+ * place of libm's, so not bit-identical: each component within 4ε of the
+ * scalar function's result q (measured maximum 2ε), or of −q where
+ * |q.w| <= 4ε (the canonical sign w >= 0 is then decided by rounding; both
+ * are the same rotation). Non-finite angles and angles beyond ±16384 take
+ * the scalar function (bit-identical: NaN for non-finite). LQ_ISA_SCALAR:
+ * the scalar function, bit for bit. */
 LQ_API lq_status lq_batchf_from_euler(const float *angles, size_t angles_stride, lq_euler conv, float *out,
                                       size_t out_stride, size_t n);
 LQ_API lq_status lq_batchd_from_euler(const double *angles, size_t angles_stride, lq_euler conv,
@@ -216,14 +238,21 @@ LQ_API lq_status lq_batchd_to_euler(const double *q, size_t q_stride, lq_euler c
 
 /* ---- comparing and sequences -------------------------------------------- */
 
-/* out[i] = lq_quat?_angular_distance(a[i], b[i]) in [0, π] (out packed). */
+/* out[i] = lq_quat?_angular_distance(a[i], b[i]) in [0, π] (out packed).
+ * Double: SIMD, with a polynomial atan for libm's atan2, so not
+ * bit-identical: within 4ε·out[i] of the scalar function's result
+ * (relative; measured maximum 2ε), small angles included; zero,
+ * subnormal, huge or non-finite input takes the scalar function
+ * (bit-identical). Float: the scalar function (it computes in double).
+ * LQ_ISA_SCALAR: the scalar function, bit for bit. */
 LQ_API lq_status lq_batchf_angular_distance(const float *a, size_t a_stride, const float *b,
                                             size_t b_stride, float *out, size_t n);
 LQ_API lq_status lq_batchd_angular_distance(const double *a, size_t a_stride, const double *b,
                                             size_t b_stride, double *out, size_t n);
 
 /* In place, as lq_quat?_make_continuous: q[i] is negated when
- * q[i] · q[i−1] < 0 (q[i−1] already processed); q[0] is left alone. */
+ * q[i] · q[i−1] < 0 (q[i−1] already processed); q[0] is left alone.
+ * SIMD (the dot products lane-wise, the sign decisions a scan). */
 LQ_API lq_status lq_batchf_make_continuous(float *q, size_t q_stride, size_t n);
 LQ_API lq_status lq_batchd_make_continuous(double *q, size_t q_stride, size_t n);
 

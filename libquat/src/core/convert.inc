@@ -374,7 +374,10 @@ Q M4F(to_quat)(M4 m)
  */
 Q QF(from_two_vectors)(V3 u, V3 v)
 {
-    V3 uu, vv, sum, diff, axis, n;
+    V3 uu, vv, sum, diff, axis;
+    /* Initialised only for gcc -O3, which cannot see that v3_unit writes
+     * it on every path that reads it. */
+    V3 n = {RC(0.0), RC(0.0), RC(0.0)};
     R c, hc, hs;
     if (!LOCAL(v3_finite)(u) || !LOCAL(v3_finite)(v))
         return LOCAL(q_nan)();

@@ -3,8 +3,18 @@
  * x y z vector) for the kernels; compiled once per precision. The scalar
  * kernels and the scalar lanes of the SIMD kernels go through these, so
  * both read and write an element exactly once, all reads first: exact
- * in-place calls are safe element by element.
+ * in-place calls are safe element by element. Included by both kernel
+ * bodies; the guard keeps one copy per precision pass.
  */
+#if R_IS_FLOAT && !defined(LQ_ELEM_INC_F_)
+#  define LQ_ELEM_INC_F_
+#  define LQ_ELEM_INC_BODY_
+#elif !R_IS_FLOAT && !defined(LQ_ELEM_INC_D_)
+#  define LQ_ELEM_INC_D_
+#  define LQ_ELEM_INC_BODY_
+#endif
+#ifdef LQ_ELEM_INC_BODY_
+#undef LQ_ELEM_INC_BODY_
 static inline Q LOCAL(ld_q)(const R *p)
 {
     Q q;
@@ -38,3 +48,4 @@ static inline void LOCAL(st_v3)(R *p, V3 v)
     p[1] = v.y;
     p[2] = v.z;
 }
+#endif /* LQ_ELEM_INC_BODY_ */

@@ -64,7 +64,8 @@ typedef struct lq_kernels {
 } lq_kernels;
 
 /* The scalar kernels (isa_scalar.c): loops over the scalar core. Every
- * SIMD table uses them for the ops it has no SIMD kernel for. */
+ * table (the scalar one included) uses them for the ops kernels.inc has
+ * no kernel for. */
 #define LQ_KERNEL_PROTO_F_(ret, name, args) ret lq_ks_##name##_f args;
 #define LQ_KERNEL_PROTO_D_(ret, name, args) ret lq_ks_##name##_d args;
 LQ_KERNEL_OPS_F(LQ_KERNEL_PROTO_F_)

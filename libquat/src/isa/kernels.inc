@@ -1,16 +1,21 @@
 /*
  * kernels.inc — the SIMD kernel body shared by every ISA, written against
  * the lane shim (lanes_*.h through lanes_bind.h) and compiled once per
- * precision by each isa_<name>.c.
+ * precision by each isa_<name>.c (isa_scalar.c too, over the width-1
+ * shim lanes_scalar.h).
  *
  * Layout: arrays are AoS (or SoA) in memory and SoA in registers. A block
- * of VW elements is loaded component by component with the shim's gather
- * (a plain load when the component is contiguous), computed lane-wise and
- * scattered back; the n % VW tail goes through the scalar core. Component
- * pointers plus a stride describe AoS and SoA alike, so one kernel serves
- * both entry points.
+ * of VW elements is loaded with the shim's shuffle transposes (ld3 for
+ * packed vectors, ld4 for quaternions at any stride), or component by
+ * component with its gather for other strides and plain loads for SoA,
+ * computed lane-wise and stored back the same way; the n % VW tail goes
+ * through the scalar core. Rotating a large packed array into a separate
+ * one streams its stores past the cache (LQ_NT_MIN_BYTES).
  *
- * Results are bit-identical to the scalar core: every kernel repeats the
+ * Results are bit-identical to the scalar core, except those of the
+ * kernels in the #ifndef LQ_KERNELS_EXACT_ONLY section (slerp, from_euler, double
+ * angular_distance: polynomials for libm, bounds in batch.h), which the
+ * scalar table therefore leaves out: every other kernel repeats the
  * scalar function's operations in its order and rounding (plain multiply
  * and add, no fused multiply-add; the ISA files are compiled without
  * floating-point contraction; SSE/AVX/NEON sqrt and divide are correctly
@@ -25,7 +30,16 @@
  * scalar fallback reads each element before writing it, so exact in-place
  * calls are safe; partial overlap was rejected by the entry point.
  */
+#include <stdint.h>
+
 #include "elem.inc"
+
+#ifndef LQ_NT_MIN_BYTES
+/* Outputs at least this large are written with streaming stores: well
+ * beyond the last-level cache share of one core, where the stores would
+ * otherwise read every line before writing it. */
+#  define LQ_NT_MIN_BYTES ((size_t)8 << 20)
+#endif
 
 #define KADD VOP(add)
 #define KSUB_ VOP(sub)
@@ -33,6 +47,30 @@
 
 /* All lanes set in a mask of VW lanes. */
 #define KFULL ((VW) >= 32 ? ~0u : ((1u << (VW)) - 1u))
+
+/* VW vectors (3 numbers each, s apart) from AoS p: the shuffle transpose
+ * when packed, else three gathers. */
+static inline void LOCAL(k_ld3)(const R *p, size_t s, V *x, V *y, V *z)
+{
+    if (s == 3) {
+        VOP(ld3)(p, x, y, z);
+    } else {
+        *x = VOP(gather)(p, s);
+        *y = VOP(gather)(p + 1, s);
+        *z = VOP(gather)(p + 2, s);
+    }
+}
+
+static inline void LOCAL(k_st3)(R *p, size_t s, V x, V y, V z)
+{
+    if (s == 3) {
+        VOP(st3)(p, x, y, z);
+    } else {
+        VOP(scatter)(p, s, x);
+        VOP(scatter)(p + 1, s, y);
+        VOP(scatter)(p + 2, s, z);
+    }
+}
 
 /* ---- rotate: t = 2 (u × v), v' = v + w t + u × t (lq_quat?_rotate) ---- */
 
@@ -53,149 +91,151 @@ static inline void LOCAL(k_rot)(V qw, V ux, V uy, V uz, V x, V y, V z, V *rx, V 
     *rz = KADD(KADD(z, KMUL(qw, tz)), cz);
 }
 
-static void LOCAL(k_rotate_gen)(Q q, const R *vx, const R *vy, const R *vz, size_t vs, R *ox, R *oy, R *oz,
-                                size_t os, size_t n)
+/* One vector by q, through the scalar core (tails, prologues). */
+static inline void LOCAL(k_rot1)(Q q, const R *v, R *o)
 {
-    size_t i = 0;
-    const V qw = VOP(set1)(q.w), ux = VOP(set1)(q.x), uy = VOP(set1)(q.y), uz = VOP(set1)(q.z);
-    for (; i + VW <= n; i += VW) {
-        size_t iv = i * vs, io = i * os;
-        V rx, ry, rz;
-        LOCAL(k_rot)(qw, ux, uy, uz, VOP(gather)(vx + iv, vs), VOP(gather)(vy + iv, vs), VOP(gather)(vz + iv, vs),
-                     &rx, &ry, &rz);
-        VOP(scatter)(ox + io, os, rx);
-        VOP(scatter)(oy + io, os, ry);
-        VOP(scatter)(oz + io, os, rz);
-    }
-    for (; i < n; ++i) {
-        V3 a, r;
-        a.x = vx[i * vs];
-        a.y = vy[i * vs];
-        a.z = vz[i * vs];
-        r = QF(rotate)(q, a);
-        ox[i * os] = r.x;
-        oy[i * os] = r.y;
-        oz[i * os] = r.z;
-    }
+    LOCAL(st_v3)(o, QF(rotate)(q, LOCAL(ld_v3)(v)));
 }
 
 static void LOCAL(k_rotate)(Q q, const R *v, size_t vs, R *o, size_t os, size_t n)
 {
-    LOCAL(k_rotate_gen)(q, v, v + 1, v + 2, vs, o, o + 1, o + 2, os, n);
+    size_t i = 0;
+    const V qw = VOP(set1)(q.w), ux = VOP(set1)(q.x), uy = VOP(set1)(q.y), uz = VOP(set1)(q.z);
+    int stream = vs == 3 && os == 3 && o != v && n >= LQ_NT_MIN_BYTES / (3 * sizeof(R));
+    if (stream) {
+        /* Streaming stores need an aligned block start; packed records
+         * reach every multiple of the number size within VNT_ALIGN / size
+         * elements. */
+        while (i < VNT_ALIGN / sizeof(R) && (uintptr_t)(o + 3 * i) % VNT_ALIGN != 0) {
+            LOCAL(k_rot1)(q, v + 3 * i, o + 3 * i);
+            ++i;
+        }
+        stream = (uintptr_t)(o + 3 * i) % VNT_ALIGN == 0;
+    }
+    if (stream) {
+        for (; i + VW <= n; i += VW) {
+            V x, y, z, rx, ry, rz;
+            VOP(ld3)(v + 3 * i, &x, &y, &z);
+            LOCAL(k_rot)(qw, ux, uy, uz, x, y, z, &rx, &ry, &rz);
+            VOP(st3_nt)(o + 3 * i, rx, ry, rz);
+        }
+        VOP(fence)();
+    }
+    for (; i + VW <= n; i += VW) {
+        V x, y, z, rx, ry, rz;
+        LOCAL(k_ld3)(v + i * vs, vs, &x, &y, &z);
+        LOCAL(k_rot)(qw, ux, uy, uz, x, y, z, &rx, &ry, &rz);
+        LOCAL(k_st3)(o + i * os, os, rx, ry, rz);
+    }
+    for (; i < n; ++i)
+        LOCAL(k_rot1)(q, v + i * vs, o + i * os);
 }
 
 static void LOCAL(k_rotate_soa)(Q q, CS3 v, S3 o, size_t n)
 {
-    LOCAL(k_rotate_gen)(q, v.x, v.y, v.z, 1, o.x, o.y, o.z, 1, n);
-}
-
-static void LOCAL(k_rotate_each_gen)(CS4 q, size_t qs, CS3 v, size_t vs, S3 o, size_t os, size_t n)
-{
     size_t i = 0;
+    const V qw = VOP(set1)(q.w), ux = VOP(set1)(q.x), uy = VOP(set1)(q.y), uz = VOP(set1)(q.z);
     for (; i + VW <= n; i += VW) {
-        size_t iq = i * qs, iv = i * vs, io = i * os;
         V rx, ry, rz;
-        LOCAL(k_rot)(VOP(gather)(q.w + iq, qs), VOP(gather)(q.x + iq, qs), VOP(gather)(q.y + iq, qs),
-                     VOP(gather)(q.z + iq, qs), VOP(gather)(v.x + iv, vs), VOP(gather)(v.y + iv, vs),
-                     VOP(gather)(v.z + iv, vs), &rx, &ry, &rz);
-        VOP(scatter)(o.x + io, os, rx);
-        VOP(scatter)(o.y + io, os, ry);
-        VOP(scatter)(o.z + io, os, rz);
+        LOCAL(k_rot)(qw, ux, uy, uz, VOP(loadu)(v.x + i), VOP(loadu)(v.y + i), VOP(loadu)(v.z + i), &rx, &ry, &rz);
+        VOP(storeu)(o.x + i, rx);
+        VOP(storeu)(o.y + i, ry);
+        VOP(storeu)(o.z + i, rz);
     }
     for (; i < n; ++i) {
-        Q p = QF(make)(q.w[i * qs], q.x[i * qs], q.y[i * qs], q.z[i * qs]);
         V3 a, r;
-        a.x = v.x[i * vs];
-        a.y = v.y[i * vs];
-        a.z = v.z[i * vs];
-        r = QF(rotate)(p, a);
-        o.x[i * os] = r.x;
-        o.y[i * os] = r.y;
-        o.z[i * os] = r.z;
+        a.x = v.x[i];
+        a.y = v.y[i];
+        a.z = v.z[i];
+        r = QF(rotate)(q, a);
+        o.x[i] = r.x;
+        o.y[i] = r.y;
+        o.z[i] = r.z;
     }
 }
 
 static void LOCAL(k_rotate_each)(const R *q, size_t qs, const R *v, size_t vs, R *o, size_t os, size_t n)
 {
-    CS4 cq;
-    CS3 cv;
-    S3 so;
-    cq.w = q;
-    cq.x = q + 1;
-    cq.y = q + 2;
-    cq.z = q + 3;
-    cv.x = v;
-    cv.y = v + 1;
-    cv.z = v + 2;
-    so.x = o;
-    so.y = o + 1;
-    so.z = o + 2;
-    LOCAL(k_rotate_each_gen)(cq, qs, cv, vs, so, os, n);
+    size_t i = 0;
+    for (; i + VW <= n; i += VW) {
+        V w, ux, uy, uz, x, y, z, rx, ry, rz;
+        VOP(ld4)(q + i * qs, qs, &w, &ux, &uy, &uz);
+        LOCAL(k_ld3)(v + i * vs, vs, &x, &y, &z);
+        LOCAL(k_rot)(w, ux, uy, uz, x, y, z, &rx, &ry, &rz);
+        LOCAL(k_st3)(o + i * os, os, rx, ry, rz);
+    }
+    for (; i < n; ++i)
+        LOCAL(st_v3)(o + i * os, QF(rotate)(LOCAL(ld_q)(q + i * qs), LOCAL(ld_v3)(v + i * vs)));
 }
 
 static void LOCAL(k_rotate_each_soa)(CS4 q, CS3 v, S3 o, size_t n)
 {
-    LOCAL(k_rotate_each_gen)(q, 1, v, 1, o, 1, n);
+    size_t i = 0;
+    for (; i + VW <= n; i += VW) {
+        V rx, ry, rz;
+        LOCAL(k_rot)(VOP(loadu)(q.w + i), VOP(loadu)(q.x + i), VOP(loadu)(q.y + i), VOP(loadu)(q.z + i),
+                     VOP(loadu)(v.x + i), VOP(loadu)(v.y + i), VOP(loadu)(v.z + i), &rx, &ry, &rz);
+        VOP(storeu)(o.x + i, rx);
+        VOP(storeu)(o.y + i, ry);
+        VOP(storeu)(o.z + i, rz);
+    }
+    for (; i < n; ++i) {
+        Q p = QF(make)(q.w[i], q.x[i], q.y[i], q.z[i]);
+        V3 a, r;
+        a.x = v.x[i];
+        a.y = v.y[i];
+        a.z = v.z[i];
+        r = QF(rotate)(p, a);
+        o.x[i] = r.x;
+        o.y[i] = r.y;
+        o.z[i] = r.z;
+    }
 }
 
 /* ---- Hamilton product, in lq_quat?_mul's order ------------------------- */
 
-static void LOCAL(k_mul_gen)(CS4 a, size_t as, CS4 b, size_t bs, S4 o, size_t os, size_t n)
+static inline void LOCAL(k_qmul)(V aw, V ax, V ay, V az, V bw, V bx, V by, V bz, V *rw, V *rx, V *ry, V *rz)
 {
-    size_t i = 0;
-    for (; i + VW <= n; i += VW) {
-        size_t ia = i * as, ib = i * bs, io = i * os;
-        V aw = VOP(gather)(a.w + ia, as), ax = VOP(gather)(a.x + ia, as);
-        V ay = VOP(gather)(a.y + ia, as), az = VOP(gather)(a.z + ia, as);
-        V bw = VOP(gather)(b.w + ib, bs), bx = VOP(gather)(b.x + ib, bs);
-        V by = VOP(gather)(b.y + ib, bs), bz = VOP(gather)(b.z + ib, bs);
-        V rw = KSUB_(KSUB_(KSUB_(KMUL(aw, bw), KMUL(ax, bx)), KMUL(ay, by)), KMUL(az, bz));
-        V rx = KSUB_(KADD(KADD(KMUL(aw, bx), KMUL(ax, bw)), KMUL(ay, bz)), KMUL(az, by));
-        V ry = KADD(KADD(KSUB_(KMUL(aw, by), KMUL(ax, bz)), KMUL(ay, bw)), KMUL(az, bx));
-        V rz = KADD(KSUB_(KADD(KMUL(aw, bz), KMUL(ax, by)), KMUL(ay, bx)), KMUL(az, bw));
-        VOP(scatter)(o.w + io, os, rw);
-        VOP(scatter)(o.x + io, os, rx);
-        VOP(scatter)(o.y + io, os, ry);
-        VOP(scatter)(o.z + io, os, rz);
-    }
-    for (; i < n; ++i) {
-        Q r = QF(mul)(QF(make)(a.w[i * as], a.x[i * as], a.y[i * as], a.z[i * as]),
-                      QF(make)(b.w[i * bs], b.x[i * bs], b.y[i * bs], b.z[i * bs]));
-        o.w[i * os] = r.w;
-        o.x[i * os] = r.x;
-        o.y[i * os] = r.y;
-        o.z[i * os] = r.z;
-    }
-}
-
-static CS4 LOCAL(k_cs4)(const R *p)
-{
-    CS4 s;
-    s.w = p;
-    s.x = p + 1;
-    s.y = p + 2;
-    s.z = p + 3;
-    return s;
-}
-
-static S4 LOCAL(k_s4)(R *p)
-{
-    S4 s;
-    s.w = p;
-    s.x = p + 1;
-    s.y = p + 2;
-    s.z = p + 3;
-    return s;
+    *rw = KSUB_(KSUB_(KSUB_(KMUL(aw, bw), KMUL(ax, bx)), KMUL(ay, by)), KMUL(az, bz));
+    *rx = KSUB_(KADD(KADD(KMUL(aw, bx), KMUL(ax, bw)), KMUL(ay, bz)), KMUL(az, by));
+    *ry = KADD(KADD(KSUB_(KMUL(aw, by), KMUL(ax, bz)), KMUL(ay, bw)), KMUL(az, bx));
+    *rz = KADD(KSUB_(KADD(KMUL(aw, bz), KMUL(ax, by)), KMUL(ay, bx)), KMUL(az, bw));
 }
 
 static void LOCAL(k_mul)(const R *a, size_t as, const R *b, size_t bs, R *o, size_t os, size_t n)
 {
-    LOCAL(k_mul_gen)(LOCAL(k_cs4)(a), as, LOCAL(k_cs4)(b), bs, LOCAL(k_s4)(o), os, n);
+    size_t i = 0;
+    for (; i + VW <= n; i += VW) {
+        V aw, ax, ay, az, bw, bx, by, bz, rw, rx, ry, rz;
+        VOP(ld4)(a + i * as, as, &aw, &ax, &ay, &az);
+        VOP(ld4)(b + i * bs, bs, &bw, &bx, &by, &bz);
+        LOCAL(k_qmul)(aw, ax, ay, az, bw, bx, by, bz, &rw, &rx, &ry, &rz);
+        VOP(st4)(o + i * os, os, rw, rx, ry, rz);
+    }
+    for (; i < n; ++i)
+        LOCAL(st_q)(o + i * os, QF(mul)(LOCAL(ld_q)(a + i * as), LOCAL(ld_q)(b + i * bs)));
 }
 
 static void LOCAL(k_mul_soa)(CS4 a, CS4 b, S4 o, size_t n)
 {
-    LOCAL(k_mul_gen)(a, 1, b, 1, o, 1, n);
+    size_t i = 0;
+    for (; i + VW <= n; i += VW) {
+        V rw, rx, ry, rz;
+        LOCAL(k_qmul)(VOP(loadu)(a.w + i), VOP(loadu)(a.x + i), VOP(loadu)(a.y + i), VOP(loadu)(a.z + i),
+                      VOP(loadu)(b.w + i), VOP(loadu)(b.x + i), VOP(loadu)(b.y + i), VOP(loadu)(b.z + i), &rw, &rx,
+                      &ry, &rz);
+        VOP(storeu)(o.w + i, rw);
+        VOP(storeu)(o.x + i, rx);
+        VOP(storeu)(o.y + i, ry);
+        VOP(storeu)(o.z + i, rz);
+    }
+    for (; i < n; ++i) {
+        Q r = QF(mul)(QF(make)(a.w[i], a.x[i], a.y[i], a.z[i]), QF(make)(b.w[i], b.x[i], b.y[i], b.z[i]));
+        o.w[i] = r.w;
+        o.x[i] = r.x;
+        o.y[i] = r.y;
+        o.z[i] = r.z;
+    }
 }
 
 /* ---- conjugate, inverse, normalize ------------------------------------ */
@@ -206,12 +246,9 @@ static void LOCAL(k_conj)(const R *q, size_t qs, R *o, size_t os, size_t n)
     for (; i + VW <= n; i += VW) {
         const R *p = q + i * qs;
         R *d = o + i * os;
-        V w = VOP(gather)(p, qs), x = VOP(gather)(p + 1, qs);
-        V y = VOP(gather)(p + 2, qs), z = VOP(gather)(p + 3, qs);
-        VOP(scatter)(d, os, w);
-        VOP(scatter)(d + 1, os, VOP(neg)(x));
-        VOP(scatter)(d + 2, os, VOP(neg)(y));
-        VOP(scatter)(d + 3, os, VOP(neg)(z));
+        V w, x, y, z;
+        VOP(ld4)(p, qs, &w, &x, &y, &z);
+        VOP(st4)(d, os, w, VOP(neg)(x), VOP(neg)(y), VOP(neg)(z));
     }
     for (; i < n; ++i)
         LOCAL(st_q)(o + i * os, QF(conj)(LOCAL(ld_q)(q + i * qs)));
@@ -233,20 +270,18 @@ static void LOCAL(k_inverse)(const R *q, size_t qs, R *o, size_t os, size_t n)
     for (; i + VW <= n; i += VW) {
         const R *p = q + i * qs;
         R *d = o + i * os;
-        V w = VOP(gather)(p, qs), x = VOP(gather)(p + 1, qs);
-        V y = VOP(gather)(p + 2, qs), z = VOP(gather)(p + 3, qs);
+        V w, x, y, z, n2;
         M ok;
-        V n2 = LOCAL(k_norm2)(w, x, y, z, &ok);
+        VOP(ld4)(p, qs, &w, &x, &y, &z);
+        n2 = LOCAL(k_norm2)(w, x, y, z, &ok);
         if (VOP(bits)(ok) != KFULL) {
             size_t j;
             for (j = i; j < i + VW; ++j)
                 LOCAL(st_q)(o + j * os, QF(inverse)(LOCAL(ld_q)(q + j * qs)));
             continue;
         }
-        VOP(scatter)(d, os, VOP(div)(w, n2));
-        VOP(scatter)(d + 1, os, VOP(div)(VOP(neg)(x), n2));
-        VOP(scatter)(d + 2, os, VOP(div)(VOP(neg)(y), n2));
-        VOP(scatter)(d + 3, os, VOP(div)(VOP(neg)(z), n2));
+        VOP(st4)(d, os, VOP(div)(w, n2), VOP(div)(VOP(neg)(x), n2), VOP(div)(VOP(neg)(y), n2),
+                 VOP(div)(VOP(neg)(z), n2));
     }
     for (; i < n; ++i)
         LOCAL(st_q)(o + i * os, QF(inverse)(LOCAL(ld_q)(q + i * qs)));
@@ -260,10 +295,7 @@ static inline int LOCAL(k_normalize_block)(V w, V x, V y, V z, R *d, size_t os)
     V nrm = VOP(sqrt)(LOCAL(k_norm2)(w, x, y, z, &ok));
     if (VOP(bits)(ok) != KFULL)
         return 0;
-    VOP(scatter)(d, os, VOP(div)(w, nrm));
-    VOP(scatter)(d + 1, os, VOP(div)(x, nrm));
-    VOP(scatter)(d + 2, os, VOP(div)(y, nrm));
-    VOP(scatter)(d + 3, os, VOP(div)(z, nrm));
+    VOP(st4)(d, os, VOP(div)(w, nrm), VOP(div)(x, nrm), VOP(div)(y, nrm), VOP(div)(z, nrm));
     return 1;
 }
 
@@ -271,9 +303,9 @@ static void LOCAL(k_normalize)(const R *q, size_t qs, R *o, size_t os, size_t n)
 {
     size_t i = 0;
     for (; i + VW <= n; i += VW) {
-        const R *p = q + i * qs;
-        if (!LOCAL(k_normalize_block)(VOP(gather)(p, qs), VOP(gather)(p + 1, qs), VOP(gather)(p + 2, qs),
-                                      VOP(gather)(p + 3, qs), o + i * os, os)) {
+        V w, x, y, z;
+        VOP(ld4)(q + i * qs, qs, &w, &x, &y, &z);
+        if (!LOCAL(k_normalize_block)(w, x, y, z, o + i * os, os)) {
             size_t j;
             for (j = i; j < i + VW; ++j)
                 LOCAL(st_q)(o + j * os, QF(normalize)(LOCAL(ld_q)(q + j * qs)));
@@ -290,12 +322,9 @@ static void LOCAL(k_nlerp)(const R *a, size_t as, const R *b, size_t bs, const R
     size_t i = 0;
     const V zero = VOP(set1)(RC(0.0)), one = VOP(set1)(RC(1.0));
     for (; i + VW <= n; i += VW) {
-        const R *pa = a + i * as, *pb = b + i * bs;
-        V aw = VOP(gather)(pa, as), ax = VOP(gather)(pa + 1, as);
-        V ay = VOP(gather)(pa + 2, as), az = VOP(gather)(pa + 3, as);
-        V bw = VOP(gather)(pb, bs), bx = VOP(gather)(pb + 1, bs);
-        V by = VOP(gather)(pb + 2, bs), bz = VOP(gather)(pb + 3, bs);
-        V tt = VOP(loadu)(t + i);
+        V aw, ax, ay, az, bw, bx, by, bz, tt = VOP(loadu)(t + i);
+        VOP(ld4)(a + i * as, as, &aw, &ax, &ay, &az);
+        VOP(ld4)(b + i * bs, bs, &bw, &bx, &by, &bz);
         /* The hemisphere test rounds exactly as lq_quat?_dot does, so a dot
          * product near zero picks the same sign as the scalar core. */
         V dot = KADD(KADD(KADD(KMUL(aw, bw), KMUL(ax, bx)), KMUL(ay, by)), KMUL(az, bz));
@@ -326,15 +355,14 @@ static void LOCAL(k_to_mat_gen)(const R *q, size_t qs, R *o, size_t os, size_t n
 {
     size_t i = 0;
     const V one = VOP(set1)(RC(1.0));
-    const size_t d = (size_t)dim;
     for (; i + VW <= n; i += VW) {
         const R *p = q + i * qs;
         R *m = o + i * os;
-        V w = VOP(gather)(p, qs), x = VOP(gather)(p + 1, qs);
-        V y = VOP(gather)(p + 2, qs), z = VOP(gather)(p + 3, qs);
+        V w, x, y, z, s;
         M ok;
-        V s = VOP(div)(VOP(set1)(RC(2.0)), LOCAL(k_norm2)(w, x, y, z, &ok));
         V sw, sx, sy, xx, yy, zz, xy, xz, yz, wx, wy, wz;
+        VOP(ld4)(p, qs, &w, &x, &y, &z);
+        s = VOP(div)(VOP(set1)(RC(2.0)), LOCAL(k_norm2)(w, x, y, z, &ok));
         if (VOP(bits)(ok) != KFULL) {
             size_t j;
             for (j = i; j < i + VW; ++j) {
@@ -358,24 +386,28 @@ static void LOCAL(k_to_mat_gen)(const R *q, size_t qs, R *o, size_t os, size_t n
         wx = KMUL(sw, x);
         wy = KMUL(sw, y);
         wz = KMUL(sw, z);
-        VOP(scatter)(m, os, KSUB_(one, KADD(yy, zz)));
-        VOP(scatter)(m + 1, os, KSUB_(xy, wz));
-        VOP(scatter)(m + 2, os, KADD(xz, wy));
-        VOP(scatter)(m + d, os, KADD(xy, wz));
-        VOP(scatter)(m + d + 1, os, KSUB_(one, KADD(xx, zz)));
-        VOP(scatter)(m + d + 2, os, KSUB_(yz, wx));
-        VOP(scatter)(m + 2 * d, os, KSUB_(xz, wy));
-        VOP(scatter)(m + 2 * d + 1, os, KADD(yz, wx));
-        VOP(scatter)(m + 2 * d + 2, os, KSUB_(one, KADD(xx, yy)));
-        if (dim == 4) {
+        /* Numbers 0..3 and 4..7 of each matrix as 4-number records (the
+         * shim's transpose at stride os), number 8 by itself; to_mat4's
+         * rows are 4-number records. */
+        if (dim == 3) {
+            const V m22 = KSUB_(one, KADD(xx, yy));
+            if (os == 9 && i + VW < n) {
+                /* Packed with more elements to come: number 8 as a 4-number
+                 * record too, first; its spill into numbers 0..2 of the
+                 * following matrix is overwritten by the stores below or,
+                 * for the last matrix of the block, by the next block. */
+                VOP(st4)(m + 8, os, m22, m22, m22, m22);
+            } else {
+                VOP(scatter)(m + 8, os, m22);
+            }
+            VOP(st4)(m, os, KSUB_(one, KADD(yy, zz)), KSUB_(xy, wz), KADD(xz, wy), KADD(xy, wz));
+            VOP(st4)(m + 4, os, KSUB_(one, KADD(xx, zz)), KSUB_(yz, wx), KSUB_(xz, wy), KADD(yz, wx));
+        } else {
             const V zero = VOP(set1)(RC(0.0));
-            VOP(scatter)(m + 3, os, zero);
-            VOP(scatter)(m + 7, os, zero);
-            VOP(scatter)(m + 11, os, zero);
-            VOP(scatter)(m + 12, os, zero);
-            VOP(scatter)(m + 13, os, zero);
-            VOP(scatter)(m + 14, os, zero);
-            VOP(scatter)(m + 15, os, one);
+            VOP(st4)(m, os, KSUB_(one, KADD(yy, zz)), KSUB_(xy, wz), KADD(xz, wy), zero);
+            VOP(st4)(m + 4, os, KADD(xy, wz), KSUB_(one, KADD(xx, zz)), KSUB_(yz, wx), zero);
+            VOP(st4)(m + 8, os, KSUB_(xz, wy), KADD(yz, wx), KSUB_(one, KADD(xx, yy)), zero);
+            VOP(st4)(m + 12, os, zero, zero, zero, one);
         }
     }
     if (i < n) {
@@ -395,6 +427,482 @@ static void LOCAL(k_to_mat4)(const R *q, size_t qs, R *o, size_t os, size_t n)
 {
     LOCAL(k_to_mat_gen)(q, qs, o, os, n, 4);
 }
+
+/* ---- 4×4 transforms of points and directions (lq_mat4?_transform_*) ---- */
+
+/* The scalar core's sums, left to right: m[r][0] x + m[r][1] y + m[r][2] z
+ * (+ m[r][3] for points); a projective bottom row (tested once per call,
+ * as the scalar function does per element) divides by its own sum. */
+static void LOCAL(k_transform_gen)(const M4 *t, const R *p, size_t ps, R *o, size_t os, size_t n, int points)
+{
+    size_t i = 0;
+    const int proj = points && !(t->m[3][0] == RC(0.0) && t->m[3][1] == RC(0.0) && t->m[3][2] == RC(0.0) &&
+                                 t->m[3][3] == RC(1.0));
+    const int rows = proj ? 4 : 3;
+    V m[4][4];
+    int r, c;
+    for (r = 0; r < 4; ++r)
+        for (c = 0; c < 4; ++c)
+            m[r][c] = VOP(set1)(t->m[r][c]);
+    for (; i + VW <= n; i += VW) {
+        V x, y, z, res[4];
+        LOCAL(k_ld3)(p + i * ps, ps, &x, &y, &z);
+        for (r = 0; r < rows; ++r) {
+            res[r] = KADD(KADD(KMUL(m[r][0], x), KMUL(m[r][1], y)), KMUL(m[r][2], z));
+            if (points)
+                res[r] = KADD(res[r], m[r][3]);
+        }
+        if (proj) {
+            res[0] = VOP(div)(res[0], res[3]);
+            res[1] = VOP(div)(res[1], res[3]);
+            res[2] = VOP(div)(res[2], res[3]);
+        }
+        LOCAL(k_st3)(o + i * os, os, res[0], res[1], res[2]);
+    }
+    for (; i < n; ++i) {
+        V3 a = LOCAL(ld_v3)(p + i * ps);
+        LOCAL(st_v3)(o + i * os, points ? M4F(transform_point)(*t, a) : M4F(transform_dir)(*t, a));
+    }
+}
+
+static void LOCAL(k_transform_points)(const M4 *t, const R *p, size_t ps, R *o, size_t os, size_t n)
+{
+    LOCAL(k_transform_gen)(t, p, ps, o, os, n, 1);
+}
+
+static void LOCAL(k_transform_dirs)(const M4 *t, const R *p, size_t ps, R *o, size_t os, size_t n)
+{
+    LOCAL(k_transform_gen)(t, p, ps, o, os, n, 0);
+}
+
+/* ---- matrix → quaternion, Shepperd's pivot per lane (lq_mat3?_to_quat) -- */
+
+/* The core's canonical sign: the first non-zero of w, x, y, z positive;
+ * + 0 turns the −0s of the negation into +0. */
+static inline void LOCAL(k_canonical_sign)(V *w, V *x, V *y, V *z)
+{
+    const V zero = VOP(set1)(RC(0.0));
+    const M flip = VOP(mor)(
+        VOP(lt)(*w, zero),
+        VOP(mand)(VOP(eq)(*w, zero),
+                  VOP(mor)(VOP(lt)(*x, zero),
+                           VOP(mand)(VOP(eq)(*x, zero),
+                                     VOP(mor)(VOP(lt)(*y, zero), VOP(mand)(VOP(eq)(*y, zero), VOP(lt)(*z, zero)))))));
+    *w = KADD(VOP(sel)(flip, VOP(neg)(*w), *w), zero);
+    *x = KADD(VOP(sel)(flip, VOP(neg)(*x), *x), zero);
+    *y = KADD(VOP(sel)(flip, VOP(neg)(*y), *y), zero);
+    *z = KADD(VOP(sel)(flip, VOP(neg)(*z), *z), zero);
+}
+
+/* The scalar function's main path, for blocks whose entries all lie in
+ * [−4, 4] (finite, so no rescaling): the four candidates, the pivot chosen
+ * as the core chooses it (a later candidate wins only when strictly
+ * greater), every lane's formula computed and blended in the same order,
+ * then normalize and the canonical sign, in the core's operations. Other
+ * blocks go through the scalar core. */
+static void LOCAL(k_mat3_to_quat)(const R *mp, size_t ms, R *o, size_t os, size_t n)
+{
+    size_t i = 0;
+    const V one = VOP(set1)(RC(1.0)), half = VOP(set1)(RC(0.5));
+    const V four = VOP(set1)(RC(4.0)), mfour = VOP(set1)(RC(-4.0));
+    for (; i + VW <= n; i += VW) {
+        const R *p = mp + i * ms;
+        V a[9], c1, c2, c3, ck, r, d, hr, swx, swy, swz, sxy, sxz, syz, w, x, y, z, nrm;
+        M ok, p1, p2, p3;
+        int e;
+        VOP(ld4)(p, ms, &a[0], &a[1], &a[2], &a[3]);
+        VOP(ld4)(p + 4, ms, &a[4], &a[5], &a[6], &a[7]);
+        a[8] = VOP(gather)(p + 8, ms);
+        ok = VOP(mand)(VOP(le)(mfour, a[0]), VOP(le)(a[0], four));
+        for (e = 1; e < 9; ++e)
+            ok = VOP(mand)(ok, VOP(mand)(VOP(le)(mfour, a[e]), VOP(le)(a[e], four)));
+        if (VOP(bits)(ok) != KFULL) {
+            KS(mat3_to_quat)(p, ms, o + i * os, os, VW);
+            continue;
+        }
+        /* a[3 row + col] = m[row][col] */
+        ck = KADD(KADD(KADD(one, a[0]), a[4]), a[8]);
+        c1 = KSUB_(KSUB_(KADD(one, a[0]), a[4]), a[8]);
+        c2 = KSUB_(KADD(KSUB_(one, a[0]), a[4]), a[8]);
+        c3 = KADD(KSUB_(KSUB_(one, a[0]), a[4]), a[8]);
+        p1 = VOP(lt)(ck, c1);
+        ck = VOP(sel)(p1, c1, ck);
+        p2 = VOP(lt)(ck, c2);
+        ck = VOP(sel)(p2, c2, ck);
+        p3 = VOP(lt)(ck, c3);
+        ck = VOP(sel)(p3, c3, ck);
+        r = VOP(sqrt)(ck);
+        d = VOP(div)(half, r);
+        hr = KMUL(half, r);
+        swx = KMUL(KSUB_(a[7], a[5]), d);
+        swy = KMUL(KSUB_(a[2], a[6]), d);
+        swz = KMUL(KSUB_(a[3], a[1]), d);
+        sxy = KMUL(KADD(a[1], a[3]), d);
+        sxz = KMUL(KADD(a[2], a[6]), d);
+        syz = KMUL(KADD(a[5], a[7]), d);
+        /* Pivot 0, then overwritten where a later pivot won (last wins). */
+        w = VOP(sel)(p1, swx, hr);
+        x = VOP(sel)(p1, hr, swx);
+        y = VOP(sel)(p1, sxy, swy);
+        z = VOP(sel)(p1, sxz, swz);
+        w = VOP(sel)(p2, swy, w);
+        x = VOP(sel)(p2, sxy, x);
+        y = VOP(sel)(p2, hr, y);
+        z = VOP(sel)(p2, syz, z);
+        w = VOP(sel)(p3, swz, w);
+        x = VOP(sel)(p3, sxz, x);
+        y = VOP(sel)(p3, syz, y);
+        z = VOP(sel)(p3, hr, z);
+        /* normalize: |q|² >= 1/4 here (the pivot component is r/2 >= 1/2),
+         * so the core takes its plain branch; checked anyway. */
+        nrm = VOP(sqrt)(LOCAL(k_norm2)(w, x, y, z, &ok));
+        if (VOP(bits)(ok) != KFULL) {
+            KS(mat3_to_quat)(p, ms, o + i * os, os, VW);
+            continue;
+        }
+        w = VOP(div)(w, nrm);
+        x = VOP(div)(x, nrm);
+        y = VOP(div)(y, nrm);
+        z = VOP(div)(z, nrm);
+        LOCAL(k_canonical_sign)(&w, &x, &y, &z);
+        VOP(st4)(o + i * os, os, w, x, y, z);
+    }
+    if (i < n)
+        KS(mat3_to_quat)(mp + i * ms, ms, o + i * os, os, n - i);
+}
+
+/* ---- make_continuous (lq_quat?_make_continuous) -------------------------
+ * q[i] is negated when q[i] · q[i−1] < 0 with q[i−1] already processed.
+ * Negating q[i−1] negates the rounded dot product exactly, so with d the
+ * dot products of the stored neighbours the decisions are a scan over
+ * signs: q[i] flips when d < 0 after an unflipped q[i−1], when d > 0 after
+ * a flipped one (never for NaN or zero). A block's dot products are
+ * computed lane-wise (lane 0 against the already written q[i−1]), the
+ * scan runs over the sign bits, and the block is rewritten only where
+ * something flips (multiplying by −1 is exact negation). */
+static void LOCAL(k_make_continuous)(R *q, size_t qs, size_t n)
+{
+    size_t i = 1;
+    const V zero = VOP(set1)(RC(0.0));
+    R sign[VW];
+    for (; i + VW <= n; i += VW) {
+        V w, x, y, z, pw, px, py, pz, d;
+        unsigned neg, pos, flips = 0, l;
+        int prev_flipped = 0;
+        VOP(ld4)(q + i * qs, qs, &w, &x, &y, &z);
+        VOP(ld4)(q + (i - 1) * qs, qs, &pw, &px, &py, &pz);
+        d = KADD(KADD(KADD(KMUL(w, pw), KMUL(x, px)), KMUL(y, py)), KMUL(z, pz));
+        neg = VOP(bits)(VOP(lt)(d, zero));
+        if (neg == 0) /* nothing flips until a negative product */
+            continue;
+        pos = VOP(bits)(VOP(lt)(zero, d));
+        for (l = 0; l < (unsigned)VW; ++l) {
+            /* lane 0's neighbour is already processed: its d is final */
+            const int flip = (l == 0 || !prev_flipped) ? (int)((neg >> l) & 1u) : (int)((pos >> l) & 1u);
+            sign[l] = flip ? RC(-1.0) : RC(1.0);
+            flips |= (unsigned)flip << l;
+            prev_flipped = flip;
+        }
+        if (flips) {
+            const V sg = VOP(loadu)(sign);
+            VOP(st4)(q + i * qs, qs, KMUL(w, sg), KMUL(x, sg), KMUL(y, sg), KMUL(z, sg));
+        }
+    }
+    for (; i < n; ++i) {
+        Q cur = LOCAL(ld_q)(q + i * qs);
+        if (QF(dot)(cur, LOCAL(ld_q)(q + (i - 1) * qs)) < RC(0.0))
+            LOCAL(st_q)(q + i * qs, QF(neg)(cur));
+    }
+}
+
+#ifndef LQ_KERNELS_EXACT_ONLY
+/* ---- slerp: the core's midpoint arc with polynomial atan and sin/cos -----
+ *
+ * Not bit-identical (batch.h states the bound, tests/simd checks it): the
+ * scalar core's libm atan2, sin and cos are replaced by Cephes' minimax
+ * polynomials (Moshier, Cephes Math Library, atan.c/atanf.c and
+ * sin.c/sinf.c: within 1 ε on their ranges), with Cody–Waite reduction
+ * by π/2, and a few divisions by multiplications with a reciprocal. Every
+ * guard of lq_quat?_slerp stays and rounds as in the core: unitize (pass
+ * through within 4ε of unit, else divide by the norm), the hemisphere
+ * test on the rounded dot product, t exactly 0 or 1 returning the
+ * unitized endpoint bit for bit. Lanes the polynomial path does not cover
+ * send their block to the scalar core: a norm outside [smallest normal,
+ * max] (zero, subnormal, non-finite input; b − a that small, i.e. a == b
+ * to rounding), |φ| = |t − ½|·Ω above 8192 (huge or non-finite t), and
+ * the rounding-level cases the core treats apart (|b − a| > |a + b|, a
+ * vanishing orthogonal component).
+ */
+
+/* atan r for r in [0, 1]: direct below the switch point, else
+ * π/4 + atan((r − 1)/(r + 1)). */
+static inline V LOCAL(k_atan01)(V r)
+{
+    const V one = VOP(set1)(RC(1.0));
+#if R_IS_FLOAT
+    const M big = VOP(lt)(VOP(set1)(0.41421356237309505f), r);
+    V x = VOP(sel)(big, VOP(div)(KSUB_(r, one), KADD(r, one)), r);
+    V z = KMUL(x, x);
+    V p = VOP(fma)(VOP(set1)(8.05374449538e-2f), z, VOP(set1)(-1.38776856032e-1f));
+    p = VOP(fma)(p, z, VOP(set1)(1.99777106478e-1f));
+    p = VOP(fma)(p, z, VOP(set1)(-3.33329491539e-1f));
+    V y = VOP(fma)(KMUL(p, z), x, x);
+    return VOP(sel)(big, KADD(y, VOP(set1)(0.78539816339744830962f)), y);
+#else
+    const M big = VOP(lt)(VOP(set1)(0.66), r);
+    V x = VOP(sel)(big, VOP(div)(KSUB_(r, one), KADD(r, one)), r);
+    V z = KMUL(x, x);
+    V p = VOP(fma)(VOP(set1)(-8.750608600031904122785e-1), z, VOP(set1)(-1.615753718733365076637e1));
+    V q = KADD(z, VOP(set1)(2.485846490142306297962e1));
+    V y;
+    p = VOP(fma)(p, z, VOP(set1)(-7.500855792314704667340e1));
+    p = VOP(fma)(p, z, VOP(set1)(-1.228866684490136173410e2));
+    p = VOP(fma)(p, z, VOP(set1)(-6.485021904942025371773e1));
+    q = VOP(fma)(q, z, VOP(set1)(1.650270098316988542046e2));
+    q = VOP(fma)(q, z, VOP(set1)(4.328810604912902668951e2));
+    q = VOP(fma)(q, z, VOP(set1)(4.853903996359136964868e2));
+    q = VOP(fma)(q, z, VOP(set1)(1.945506571482613964425e2));
+    y = VOP(fma)(KMUL(x, z), VOP(div)(p, q), x);
+    /* π/4 in two parts: 0.785398163397448309616 + 3.06e-17. */
+    return VOP(sel)(big, KADD(KADD(VOP(set1)(0.785398163397448309616), y), VOP(set1)(3.061616997868382943065e-17)),
+                    y);
+#endif
+}
+
+/* sin and cos of x, |x| <= 8192: k = nearest integer to x·2/π (by the
+ * add-and-subtract of 1.5·2^(mantissa bits)), r = x − k·π/2 in three parts
+ * (each product exact), the polynomials on [−π/4, π/4], and the quadrant
+ * k mod 4 as k − 4·round(k/4) in {−2, −1, 0, 1, 2}. */
+static inline void LOCAL(k_sincos)(V x, V *s, V *c)
+{
+#if R_IS_FLOAT
+    const V magic = VOP(set1)(12582912.0f);
+    const V p1 = VOP(set1)(1.5703125f), p2 = VOP(set1)(4.837512969970703125e-4f);
+    const V p3 = VOP(set1)(7.54978995489188216e-8f);
+#else
+    const V magic = VOP(set1)(6755399441055744.0);
+    const V p1 = VOP(set1)(1.57079625129699707031e0), p2 = VOP(set1)(7.54978941586159635335e-8);
+    const V p3 = VOP(set1)(5.39030285815811905290e-15);
+#endif
+    const V k = KSUB_(KADD(KMUL(x, VOP(set1)(RC(0.63661977236758134308))), magic), magic);
+    const V r = KSUB_(KSUB_(KSUB_(x, KMUL(k, p1)), KMUL(k, p2)), KMUL(k, p3));
+    const V z = KMUL(r, r);
+    const V f = KSUB_(k, KMUL(VOP(set1)(RC(4.0)), KSUB_(KADD(KMUL(k, VOP(set1)(RC(0.25))), magic), magic)));
+    V sp, cp, ps, pc;
+    M q1, q2, q3;
+#if R_IS_FLOAT
+    ps = VOP(fma)(VOP(set1)(-1.9515295891e-4f), z, VOP(set1)(8.3321608736e-3f));
+    ps = VOP(fma)(ps, z, VOP(set1)(-1.6666654611e-1f));
+    pc = VOP(fma)(VOP(set1)(2.443315711809948e-5f), z, VOP(set1)(-1.388731625493765e-3f));
+    pc = VOP(fma)(pc, z, VOP(set1)(4.166664568298827e-2f));
+#else
+    ps = VOP(fma)(VOP(set1)(1.58962301576546568060e-10), z, VOP(set1)(-2.50507477628578072866e-8));
+    ps = VOP(fma)(ps, z, VOP(set1)(2.75573136213857245213e-6));
+    ps = VOP(fma)(ps, z, VOP(set1)(-1.98412698295895385996e-4));
+    ps = VOP(fma)(ps, z, VOP(set1)(8.33333333332211858878e-3));
+    ps = VOP(fma)(ps, z, VOP(set1)(-1.66666666666666307295e-1));
+    pc = VOP(fma)(VOP(set1)(-1.13585365213876817300e-11), z, VOP(set1)(2.08757008419747316778e-9));
+    pc = VOP(fma)(pc, z, VOP(set1)(-2.75573141792967388112e-7));
+    pc = VOP(fma)(pc, z, VOP(set1)(2.48015872888517045348e-5));
+    pc = VOP(fma)(pc, z, VOP(set1)(-1.38888888888730564116e-3));
+    pc = VOP(fma)(pc, z, VOP(set1)(4.16666666666665929218e-2));
+#endif
+    sp = VOP(fma)(KMUL(r, z), ps, r);
+    cp = VOP(fma)(KMUL(z, z), pc, VOP(fnma)(VOP(set1)(RC(0.5)), z, VOP(set1)(RC(1.0))));
+    q1 = VOP(eq)(f, VOP(set1)(RC(1.0)));
+    q3 = VOP(eq)(f, VOP(set1)(RC(-1.0)));
+    q2 = VOP(mor)(VOP(eq)(f, VOP(set1)(RC(2.0))), VOP(eq)(f, VOP(set1)(RC(-2.0))));
+    *s = VOP(sel)(q1, cp, VOP(sel)(q2, VOP(neg)(sp), VOP(sel)(q3, VOP(neg)(cp), sp)));
+    *c = VOP(sel)(q1, VOP(neg)(sp), VOP(sel)(q2, VOP(neg)(cp), VOP(sel)(q3, sp, cp)));
+}
+
+/* The core's unitize: q when |q|² is within 4ε of 1, else q / |q|
+ * (divided, as normalize does). *ok: |q|² in [smallest normal, max]. */
+static inline void LOCAL(k_unitize)(V *w, V *x, V *y, V *z, M *ok)
+{
+    const V n2 = LOCAL(k_norm2)(*w, *x, *y, *z, ok);
+    const V dev = KSUB_(n2, VOP(set1)(RC(1.0))), tol = VOP(set1)(RC(4.0) * R_EPS);
+    const M keep = VOP(mand)(VOP(le)(dev, tol), VOP(le)(VOP(neg)(tol), dev));
+    const V nrm = VOP(sqrt)(n2);
+    *w = VOP(sel)(keep, *w, VOP(div)(*w, nrm));
+    *x = VOP(sel)(keep, *x, VOP(div)(*x, nrm));
+    *y = VOP(sel)(keep, *y, VOP(div)(*y, nrm));
+    *z = VOP(sel)(keep, *z, VOP(div)(*z, nrm));
+}
+
+static void LOCAL(k_slerp)(const R *a, size_t as, const R *b, size_t bs, const R *t, R *o, size_t os, size_t n)
+{
+    size_t i = 0;
+    const V zero = VOP(set1)(RC(0.0)), one = VOP(set1)(RC(1.0)), half = VOP(set1)(RC(0.5));
+    const V phi_max = VOP(set1)(RC(8192.0));
+    for (; i + VW <= n; i += VW) {
+        V aw, ax, ay, az, bw, bx, by, bz, tt = VOP(loadu)(t + i);
+        V sw, sx, sy, sz, dw, dx, dy, dz, sn2, dn2, sn, dn, omega, phi, sp, cp, rs, rd, k, rn2, rr, rw, rx, ry, rz;
+        M ok, ok2, flip, at0, at1, arc_ok;
+        VOP(ld4)(a + i * as, as, &aw, &ax, &ay, &az);
+        VOP(ld4)(b + i * bs, bs, &bw, &bx, &by, &bz);
+        LOCAL(k_unitize)(&aw, &ax, &ay, &az, &ok);
+        LOCAL(k_unitize)(&bw, &bx, &by, &bz, &ok2);
+        ok = VOP(mand)(ok, ok2);
+        flip = VOP(lt)(KADD(KADD(KADD(KMUL(aw, bw), KMUL(ax, bx)), KMUL(ay, by)), KMUL(az, bz)), zero);
+        bw = VOP(sel)(flip, VOP(neg)(bw), bw);
+        bx = VOP(sel)(flip, VOP(neg)(bx), bx);
+        by = VOP(sel)(flip, VOP(neg)(by), by);
+        bz = VOP(sel)(flip, VOP(neg)(bz), bz);
+        at0 = VOP(eq)(tt, zero);
+        at1 = VOP(eq)(tt, one);
+        /* arc(a, b, t) */
+        sw = KADD(aw, bw), sx = KADD(ax, bx), sy = KADD(ay, by), sz = KADD(az, bz);
+        dw = KSUB_(bw, aw), dx = KSUB_(bx, ax), dy = KSUB_(by, ay), dz = KSUB_(bz, az);
+        sn2 = LOCAL(k_norm2)(sw, sx, sy, sz, &arc_ok);
+        dn2 = LOCAL(k_norm2)(dw, dx, dy, dz, &ok2);
+        arc_ok = VOP(mand)(arc_ok, ok2);
+        sn = VOP(sqrt)(sn2);
+        dn = VOP(sqrt)(dn2);
+        arc_ok = VOP(mand)(arc_ok, VOP(le)(dn, sn));
+        omega = KMUL(VOP(set1)(RC(2.0)), LOCAL(k_atan01)(VOP(div)(dn, sn)));
+        phi = KMUL(KSUB_(tt, half), omega);
+        arc_ok = VOP(mand)(arc_ok, VOP(mand)(VOP(le)(VOP(neg)(phi_max), phi), VOP(le)(phi, phi_max)));
+        LOCAL(k_sincos)(phi, &sp, &cp);
+        /* m = s/|s|, n = d/|d| made orthogonal to m and renormalised. */
+        rs = VOP(div)(one, sn);
+        rd = VOP(div)(one, dn);
+        sw = KMUL(sw, rs), sx = KMUL(sx, rs), sy = KMUL(sy, rs), sz = KMUL(sz, rs);
+        dw = KMUL(dw, rd), dx = KMUL(dx, rd), dy = KMUL(dy, rd), dz = KMUL(dz, rd);
+        k = KADD(KADD(KADD(KMUL(dw, sw), KMUL(dx, sx)), KMUL(dy, sy)), KMUL(dz, sz));
+        dw = VOP(fnma)(k, sw, dw), dx = VOP(fnma)(k, sx, dx), dy = VOP(fnma)(k, sy, dy), dz = VOP(fnma)(k, sz, dz);
+        rn2 = LOCAL(k_norm2)(dw, dx, dy, dz, &ok2);
+        arc_ok = VOP(mand)(arc_ok, ok2);
+        rr = VOP(div)(one, VOP(sqrt)(rn2));
+        rw = VOP(fma)(cp, sw, KMUL(KMUL(sp, rr), dw));
+        rx = VOP(fma)(cp, sx, KMUL(KMUL(sp, rr), dx));
+        ry = VOP(fma)(cp, sy, KMUL(KMUL(sp, rr), dy));
+        rz = VOP(fma)(cp, sz, KMUL(KMUL(sp, rr), dz));
+        rr = VOP(div)(one, VOP(sqrt)(LOCAL(k_norm2)(rw, rx, ry, rz, &ok2)));
+        arc_ok = VOP(mand)(arc_ok, ok2);
+        ok = VOP(mand)(ok, VOP(mor)(VOP(mor)(at0, at1), arc_ok));
+        if (VOP(bits)(ok) != KFULL) {
+            size_t j;
+            for (j = i; j < i + VW; ++j)
+                LOCAL(st_q)(o + j * os, QF(slerp)(LOCAL(ld_q)(a + j * as), LOCAL(ld_q)(b + j * bs), t[j]));
+            continue;
+        }
+        rw = VOP(sel)(at0, aw, VOP(sel)(at1, bw, KMUL(rw, rr)));
+        rx = VOP(sel)(at0, ax, VOP(sel)(at1, bx, KMUL(rx, rr)));
+        ry = VOP(sel)(at0, ay, VOP(sel)(at1, by, KMUL(ry, rr)));
+        rz = VOP(sel)(at0, az, VOP(sel)(at1, bz, KMUL(rz, rr)));
+        VOP(st4)(o + i * os, os, rw, rx, ry, rz);
+    }
+    for (; i < n; ++i)
+        LOCAL(st_q)(o + i * os, QF(slerp)(LOCAL(ld_q)(a + i * as), LOCAL(ld_q)(b + i * bs), t[i]));
+}
+/* ---- Euler angles → quaternion (lq_quat?_from_euler) --------------------
+ * The core's product of the three axis rotations (cos h, sin h e_axis),
+ * h = angle/2, in its order and rounding, with k_sincos for libm's sin and
+ * cos (batch.h states the bound), then the canonical sign. Blocks with a
+ * non-finite angle or |h| > 8192 go through the scalar core. */
+static inline void LOCAL(k_axis_q)(int axis, V c, V s, V *w, V *x, V *y, V *z)
+{
+    const V zero = VOP(set1)(RC(0.0));
+    *w = c;
+    *x = axis == 0 ? s : zero;
+    *y = axis == 1 ? s : zero;
+    *z = axis == 2 ? s : zero;
+}
+
+static void LOCAL(k_from_euler)(const R *ang, size_t as, lq_euler conv, R *o, size_t os, size_t n)
+{
+    size_t i = 0;
+    int ax[3];
+    const int intrinsic = lq_euler_is_intrinsic(conv);
+    const V half = VOP(set1)(RC(0.5)), hmax = VOP(set1)(RC(8192.0));
+    if (lq_euler_axes(conv, ax) != LQ_OK) {
+        KS(from_euler)(ang, as, conv, o, os, n);
+        return;
+    }
+    for (; i + VW <= n; i += VW) {
+        V e[3], c[3], sn[3], qw[3], qx[3], qy[3], qz[3], tw, tx, ty, tz, rw, rx, ry, rz;
+        M ok = VOP(eq)(half, half);
+        int k;
+        LOCAL(k_ld3)(ang + i * as, as, &e[0], &e[1], &e[2]);
+        for (k = 0; k < 3; ++k) {
+            const V h = KMUL(half, e[k]);
+            /* also false for NaN */
+            ok = VOP(mand)(ok, VOP(mand)(VOP(le)(VOP(neg)(hmax), h), VOP(le)(h, hmax)));
+            LOCAL(k_sincos)(h, &sn[k], &c[k]);
+            LOCAL(k_axis_q)(ax[k], c[k], sn[k], &qw[k], &qx[k], &qy[k], &qz[k]);
+        }
+        if (VOP(bits)(ok) != KFULL) {
+            KS(from_euler)(ang + i * as, as, conv, o + i * os, os, VW);
+            continue;
+        }
+        if (intrinsic) {
+            LOCAL(k_qmul)(qw[0], qx[0], qy[0], qz[0], qw[1], qx[1], qy[1], qz[1], &tw, &tx, &ty, &tz);
+            LOCAL(k_qmul)(tw, tx, ty, tz, qw[2], qx[2], qy[2], qz[2], &rw, &rx, &ry, &rz);
+        } else {
+            LOCAL(k_qmul)(qw[2], qx[2], qy[2], qz[2], qw[1], qx[1], qy[1], qz[1], &tw, &tx, &ty, &tz);
+            LOCAL(k_qmul)(tw, tx, ty, tz, qw[0], qx[0], qy[0], qz[0], &rw, &rx, &ry, &rz);
+        }
+        LOCAL(k_canonical_sign)(&rw, &rx, &ry, &rz);
+        VOP(st4)(o + i * os, os, rw, rx, ry, rz);
+    }
+    if (i < n)
+        KS(from_euler)(ang + i * as, as, conv, o + i * os, os, n - i);
+}
+#if !R_IS_FLOAT
+/* ---- angular distance, double (lq_quatd_angular_distance) ---------------
+ * The core's formula, 2·atan2(|vec((a − b) ⊗ b̄)|, |a·b|) with a, b
+ * normalised (a + b when a·b < 0), with the polynomial atan for libm's
+ * atan2 and a square root for the nested hypot (batch.h states the
+ * bound). Blocks with a norm outside [smallest normal, max] go through the
+ * scalar core. The float function runs in double in the core to keep its
+ * small-angle accuracy, so float keeps the scalar kernel. */
+static void LOCAL(k_angular_distance)(const R *a, size_t as, const R *b, size_t bs, R *o, size_t n)
+{
+    size_t i = 0;
+    const V zero = VOP(set1)(RC(0.0)), two = VOP(set1)(RC(2.0));
+    const V half_pi = VOP(set1)(1.57079632679489661923), half_pi_lo = VOP(set1)(6.123233995736766036e-17);
+    for (; i + VW <= n; i += VW) {
+        V aw, ax, ay, az, bw, bx, by, bz, na, nb, c, ac, dw, dx, dy, dz, px, py, pz, vn, lo, hi, r;
+        M ok, ok2, plus, low;
+        VOP(ld4)(a + i * as, as, &aw, &ax, &ay, &az);
+        VOP(ld4)(b + i * bs, bs, &bw, &bx, &by, &bz);
+        na = VOP(sqrt)(LOCAL(k_norm2)(aw, ax, ay, az, &ok));
+        nb = VOP(sqrt)(LOCAL(k_norm2)(bw, bx, by, bz, &ok2));
+        if (VOP(bits)(VOP(mand)(ok, ok2)) != KFULL) {
+            KS(angular_distance)(a + i * as, as, b + i * bs, bs, o + i, VW);
+            continue;
+        }
+        aw = VOP(div)(aw, na), ax = VOP(div)(ax, na), ay = VOP(div)(ay, na), az = VOP(div)(az, na);
+        bw = VOP(div)(bw, nb), bx = VOP(div)(bx, nb), by = VOP(div)(by, nb), bz = VOP(div)(bz, nb);
+        c = KADD(KADD(KADD(KMUL(aw, bw), KMUL(ax, bx)), KMUL(ay, by)), KMUL(az, bz));
+        plus = VOP(le)(zero, c);
+        dw = VOP(sel)(plus, KSUB_(aw, bw), KADD(aw, bw));
+        dx = VOP(sel)(plus, KSUB_(ax, bx), KADD(ax, bx));
+        dy = VOP(sel)(plus, KSUB_(ay, by), KADD(ay, by));
+        dz = VOP(sel)(plus, KSUB_(az, bz), KADD(az, bz));
+        /* vec(d ⊗ conj(b)) in the core's product order */
+        bx = VOP(neg)(bx), by = VOP(neg)(by), bz = VOP(neg)(bz);
+        px = KSUB_(KADD(KADD(KMUL(dw, bx), KMUL(dx, bw)), KMUL(dy, bz)), KMUL(dz, by));
+        py = KADD(KADD(KSUB_(KMUL(dw, by), KMUL(dx, bz)), KMUL(dy, bw)), KMUL(dz, bx));
+        pz = KADD(KSUB_(KADD(KMUL(dw, bz), KMUL(dx, by)), KMUL(dy, bx)), KMUL(dz, bw));
+        vn = VOP(sqrt)(KADD(KADD(KMUL(px, px), KMUL(py, py)), KMUL(pz, pz)));
+        ac = VOP(sel)(VOP(lt)(c, zero), VOP(neg)(c), c);
+        /* atan2(vn, ac) for vn, ac >= 0: atan(vn/ac) up to 1, else
+         * π/2 − atan(ac/vn). */
+        low = VOP(le)(vn, ac);
+        lo = VOP(sel)(low, vn, ac);
+        hi = VOP(sel)(low, ac, vn);
+        r = LOCAL(k_atan01)(VOP(div)(lo, hi));
+        r = VOP(sel)(low, r, KADD(KSUB_(half_pi, r), half_pi_lo));
+        VOP(storeu)(o + i, KMUL(two, r));
+    }
+    if (i < n)
+        KS(angular_distance)(a + i * as, as, b + i * bs, bs, o + i, n - i);
+}
+#endif
+
+#endif /* LQ_KERNELS_EXACT_ONLY */
 
 #undef KADD
 #undef KSUB_

@@ -8,15 +8,18 @@
 #undef M
 #undef VW
 #undef VOP
+#undef VNT_ALIGN
 
 #if R_IS_FLOAT
 #  define V lqf_v
 #  define M lqf_m
 #  define VW LQF_W
 #  define VOP(name) lqf_##name
+#  define VNT_ALIGN LQF_NT_ALIGN
 #else
 #  define V lqd_v
 #  define M lqd_m
 #  define VW LQD_W
 #  define VOP(name) lqd_##name
+#  define VNT_ALIGN LQD_NT_ALIGN
 #endif

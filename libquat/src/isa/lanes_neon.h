@@ -110,4 +110,107 @@ static inline lqd_m lqd_bad(lqd_v x)
     return veorq_u64(vcleq_f64(vabsq_f64(x), vdupq_n_f64(DBL_MAX)), vdupq_n_u64(~(uint64_t)0));
 }
 
+/* ---- AoS <-> SoA transposes ---------------------------------------------- */
+static inline void lqf_ld3(const float *p, lqf_v *x, lqf_v *y, lqf_v *z)
+{
+    float32x4x3_t r = vld3q_f32(p);
+    *x = r.val[0];
+    *y = r.val[1];
+    *z = r.val[2];
+}
+static inline void lqf_st3(float *p, lqf_v x, lqf_v y, lqf_v z)
+{
+    float32x4x3_t r;
+    r.val[0] = x;
+    r.val[1] = y;
+    r.val[2] = z;
+    vst3q_f32(p, r);
+}
+static inline void lqf_st3_nt(float *p, lqf_v x, lqf_v y, lqf_v z) { lqf_st3(p, x, y, z); }
+static inline void lqf_ld4(const float *p, size_t s, lqf_v *w, lqf_v *x, lqf_v *y, lqf_v *z)
+{
+    if (s == 4) {
+        float32x4x4_t r = vld4q_f32(p);
+        *w = r.val[0];
+        *x = r.val[1];
+        *y = r.val[2];
+        *z = r.val[3];
+        return;
+    }
+    *w = lqf_gather(p, s);
+    *x = lqf_gather(p + 1, s);
+    *y = lqf_gather(p + 2, s);
+    *z = lqf_gather(p + 3, s);
+}
+static inline void lqf_st4(float *p, size_t s, lqf_v w, lqf_v x, lqf_v y, lqf_v z)
+{
+    if (s == 4) {
+        float32x4x4_t r;
+        r.val[0] = w;
+        r.val[1] = x;
+        r.val[2] = y;
+        r.val[3] = z;
+        vst4q_f32(p, r);
+        return;
+    }
+    lqf_scatter(p, s, w);
+    lqf_scatter(p + 1, s, x);
+    lqf_scatter(p + 2, s, y);
+    lqf_scatter(p + 3, s, z);
+}
+
+static inline void lqd_ld3(const double *p, lqd_v *x, lqd_v *y, lqd_v *z)
+{
+    float64x2x3_t r = vld3q_f64(p);
+    *x = r.val[0];
+    *y = r.val[1];
+    *z = r.val[2];
+}
+static inline void lqd_st3(double *p, lqd_v x, lqd_v y, lqd_v z)
+{
+    float64x2x3_t r;
+    r.val[0] = x;
+    r.val[1] = y;
+    r.val[2] = z;
+    vst3q_f64(p, r);
+}
+static inline void lqd_st3_nt(double *p, lqd_v x, lqd_v y, lqd_v z) { lqd_st3(p, x, y, z); }
+static inline void lqd_ld4(const double *p, size_t s, lqd_v *w, lqd_v *x, lqd_v *y, lqd_v *z)
+{
+    if (s == 4) {
+        float64x2x4_t r = vld4q_f64(p);
+        *w = r.val[0];
+        *x = r.val[1];
+        *y = r.val[2];
+        *z = r.val[3];
+        return;
+    }
+    *w = lqd_gather(p, s);
+    *x = lqd_gather(p + 1, s);
+    *y = lqd_gather(p + 2, s);
+    *z = lqd_gather(p + 3, s);
+}
+static inline void lqd_st4(double *p, size_t s, lqd_v w, lqd_v x, lqd_v y, lqd_v z)
+{
+    if (s == 4) {
+        float64x2x4_t r;
+        r.val[0] = w;
+        r.val[1] = x;
+        r.val[2] = y;
+        r.val[3] = z;
+        vst4q_f64(p, r);
+        return;
+    }
+    lqd_scatter(p, s, w);
+    lqd_scatter(p + 1, s, x);
+    lqd_scatter(p + 2, s, y);
+    lqd_scatter(p + 3, s, z);
+}
+
+static inline void lqf_fence(void) {}
+static inline void lqd_fence(void) {}
+
+#define LQF_NT_ALIGN 16
+#define LQD_NT_ALIGN 16
+
 #endif /* LIBQUAT_LANES_NEON_H */

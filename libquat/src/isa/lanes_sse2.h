@@ -13,6 +13,13 @@
  *   mor mand sel bits    mask or / and, sel(m, a, b) = m ? a : b per lane,
  *                        bits(m) = lane i's flag in bit i
  *   bad(x)               lanes where x is NaN or ±infinity
+ *   ld3 st3              W packed 3-number records (3·W contiguous numbers)
+ *                        to and from three lane vectors, by shuffles
+ *   st3_nt               st3 with non-temporal (streaming) stores; p must
+ *                        be 16-byte aligned; order them with fence()
+ *   ld4 st4              W records of 4 numbers, s >= 4 apart, to and from
+ *                        four lane vectors (a transpose)
+ *   fence                orders earlier streaming stores before later stores
  */
 #ifndef LIBQUAT_LANES_SSE2_H
 #define LIBQUAT_LANES_SSE2_H
@@ -110,5 +117,114 @@ static inline lqd_m lqd_bad(lqd_v x)
 {
     return _mm_cmpnle_pd(_mm_andnot_pd(_mm_set1_pd(-0.0), x), _mm_set1_pd(DBL_MAX));
 }
+
+/* ---- AoS <-> SoA transposes ---------------------------------------------
+ * Three records per pair of registers do not line up with 4 lanes, so the
+ * 3-number forms use the 7-shuffle deinterleave of 12 numbers
+ * (a = x0 y0 z0 x1, b = y1 z1 x2 y2, c = z2 x3 y3 z3). The AVX2 and AVX-512
+ * shims run the same shuffles in each 128-bit lane. */
+static inline void lqf_deint3_(lqf_v a, lqf_v b, lqf_v c, lqf_v *x, lqf_v *y, lqf_v *z)
+{
+    lqf_v t1 = _mm_shuffle_ps(b, c, _MM_SHUFFLE(2, 1, 3, 2)); /* x2 y2 x3 y3 */
+    lqf_v t2 = _mm_shuffle_ps(a, b, _MM_SHUFFLE(1, 0, 2, 1)); /* y0 z0 y1 z1 */
+    *x = _mm_shuffle_ps(a, t1, _MM_SHUFFLE(2, 0, 3, 0));
+    *y = _mm_shuffle_ps(t2, t1, _MM_SHUFFLE(3, 1, 2, 0));
+    *z = _mm_shuffle_ps(t2, c, _MM_SHUFFLE(3, 0, 3, 1));
+}
+static inline void lqf_int3_(lqf_v x, lqf_v y, lqf_v z, lqf_v *a, lqf_v *b, lqf_v *c)
+{
+    *a = _mm_shuffle_ps(_mm_unpacklo_ps(x, y), _mm_shuffle_ps(z, x, _MM_SHUFFLE(1, 1, 0, 0)),
+                        _MM_SHUFFLE(2, 0, 1, 0));
+    *b = _mm_shuffle_ps(_mm_shuffle_ps(y, z, _MM_SHUFFLE(1, 1, 1, 1)), _mm_unpackhi_ps(x, y),
+                        _MM_SHUFFLE(1, 0, 2, 0));
+    *c = _mm_shuffle_ps(_mm_shuffle_ps(z, x, _MM_SHUFFLE(3, 3, 2, 2)), _mm_unpackhi_ps(y, z),
+                        _MM_SHUFFLE(3, 2, 2, 0));
+}
+/* 4×4 transpose of rows r0..r3 (its own inverse). */
+static inline void lqf_tr4_(lqf_v r0, lqf_v r1, lqf_v r2, lqf_v r3, lqf_v *a, lqf_v *b, lqf_v *c, lqf_v *d)
+{
+    lqf_v t0 = _mm_unpacklo_ps(r0, r1), t1 = _mm_unpacklo_ps(r2, r3);
+    lqf_v t2 = _mm_unpackhi_ps(r0, r1), t3 = _mm_unpackhi_ps(r2, r3);
+    *a = _mm_movelh_ps(t0, t1);
+    *b = _mm_movehl_ps(t1, t0);
+    *c = _mm_movelh_ps(t2, t3);
+    *d = _mm_movehl_ps(t3, t2);
+}
+static inline void lqf_ld3(const float *p, lqf_v *x, lqf_v *y, lqf_v *z)
+{
+    lqf_deint3_(_mm_loadu_ps(p), _mm_loadu_ps(p + 4), _mm_loadu_ps(p + 8), x, y, z);
+}
+static inline void lqf_st3(float *p, lqf_v x, lqf_v y, lqf_v z)
+{
+    lqf_v a, b, c;
+    lqf_int3_(x, y, z, &a, &b, &c);
+    _mm_storeu_ps(p, a);
+    _mm_storeu_ps(p + 4, b);
+    _mm_storeu_ps(p + 8, c);
+}
+static inline void lqf_st3_nt(float *p, lqf_v x, lqf_v y, lqf_v z)
+{
+    lqf_v a, b, c;
+    lqf_int3_(x, y, z, &a, &b, &c);
+    _mm_stream_ps(p, a);
+    _mm_stream_ps(p + 4, b);
+    _mm_stream_ps(p + 8, c);
+}
+static inline void lqf_ld4(const float *p, size_t s, lqf_v *w, lqf_v *x, lqf_v *y, lqf_v *z)
+{
+    lqf_tr4_(_mm_loadu_ps(p), _mm_loadu_ps(p + s), _mm_loadu_ps(p + 2 * s), _mm_loadu_ps(p + 3 * s), w, x, y, z);
+}
+static inline void lqf_st4(float *p, size_t s, lqf_v w, lqf_v x, lqf_v y, lqf_v z)
+{
+    lqf_v r0, r1, r2, r3;
+    lqf_tr4_(w, x, y, z, &r0, &r1, &r2, &r3);
+    _mm_storeu_ps(p, r0);
+    _mm_storeu_ps(p + s, r1);
+    _mm_storeu_ps(p + 2 * s, r2);
+    _mm_storeu_ps(p + 3 * s, r3);
+}
+
+/* Double: a = x0 y0, b = z0 x1, c = y1 z1. */
+static inline void lqd_ld3(const double *p, lqd_v *x, lqd_v *y, lqd_v *z)
+{
+    lqd_v a = _mm_loadu_pd(p), b = _mm_loadu_pd(p + 2), c = _mm_loadu_pd(p + 4);
+    *x = _mm_shuffle_pd(a, b, 2);
+    *y = _mm_shuffle_pd(a, c, 1);
+    *z = _mm_shuffle_pd(b, c, 2);
+}
+static inline void lqd_st3(double *p, lqd_v x, lqd_v y, lqd_v z)
+{
+    _mm_storeu_pd(p, _mm_shuffle_pd(x, y, 0));
+    _mm_storeu_pd(p + 2, _mm_shuffle_pd(z, x, 2));
+    _mm_storeu_pd(p + 4, _mm_shuffle_pd(y, z, 3));
+}
+static inline void lqd_st3_nt(double *p, lqd_v x, lqd_v y, lqd_v z)
+{
+    _mm_stream_pd(p, _mm_shuffle_pd(x, y, 0));
+    _mm_stream_pd(p + 2, _mm_shuffle_pd(z, x, 2));
+    _mm_stream_pd(p + 4, _mm_shuffle_pd(y, z, 3));
+}
+static inline void lqd_ld4(const double *p, size_t s, lqd_v *w, lqd_v *x, lqd_v *y, lqd_v *z)
+{
+    lqd_v a0 = _mm_loadu_pd(p), b0 = _mm_loadu_pd(p + 2);
+    lqd_v a1 = _mm_loadu_pd(p + s), b1 = _mm_loadu_pd(p + s + 2);
+    *w = _mm_unpacklo_pd(a0, a1);
+    *x = _mm_unpackhi_pd(a0, a1);
+    *y = _mm_unpacklo_pd(b0, b1);
+    *z = _mm_unpackhi_pd(b0, b1);
+}
+static inline void lqd_st4(double *p, size_t s, lqd_v w, lqd_v x, lqd_v y, lqd_v z)
+{
+    _mm_storeu_pd(p, _mm_unpacklo_pd(w, x));
+    _mm_storeu_pd(p + 2, _mm_unpacklo_pd(y, z));
+    _mm_storeu_pd(p + s, _mm_unpackhi_pd(w, x));
+    _mm_storeu_pd(p + s + 2, _mm_unpackhi_pd(y, z));
+}
+
+/* Alignment (bytes) st3_nt needs. */
+#define LQF_NT_ALIGN 16
+#define LQD_NT_ALIGN 16
+static inline void lqf_fence(void) { _mm_sfence(); }
+static inline void lqd_fence(void) { _mm_sfence(); }
 
 #endif /* LIBQUAT_LANES_SSE2_H */

@@ -156,6 +156,11 @@ void KS(sample_track)(const R *kt, const R *keys, size_t nk, lq_track_interp met
                       size_t os, size_t n)
 {
     size_t i;
+    /* Squad's control points of the segment last used: samples usually
+     * come in time order, so each pair is computed once per segment run
+     * instead of per sample. */
+    size_t ctrl_k = (size_t)-1;
+    Q ctrl_a = QF(identity)(), ctrl_b = QF(identity)();
     for (i = 0; i < n; ++i) {
         R t = times[i];
         Q r;
@@ -169,12 +174,18 @@ void KS(sample_track)(const R *kt, const R *keys, size_t nk, lq_track_interp met
             size_t k = LOCAL(track_segment)(kt, nk, t, &u);
             Q a = LOCAL(ld_q)(keys + 4 * k);
             Q b = LOCAL(ld_q)(keys + 4 * (k + 1));
-            if (method == LQ_TRACK_NLERP)
+            if (method == LQ_TRACK_NLERP) {
                 r = QF(nlerp)(a, b, u);
-            else if (method == LQ_TRACK_SQUAD)
-                r = QF(squad)(a, LOCAL(track_control)(keys, nk, k), LOCAL(track_control)(keys, nk, k + 1), b, u);
-            else
+            } else if (method == LQ_TRACK_SQUAD) {
+                if (k != ctrl_k) {
+                    ctrl_a = LOCAL(track_control)(keys, nk, k);
+                    ctrl_b = LOCAL(track_control)(keys, nk, k + 1);
+                    ctrl_k = k;
+                }
+                r = QF(squad)(a, ctrl_a, ctrl_b, b, u);
+            } else {
                 r = QF(slerp)(a, b, u);
+            }
         }
         LOCAL(st_q)(o + i * os, r);
     }

@@ -1,0 +1,210 @@
+// test_batch_large.cpp — paths the small-n sweep of test_batch_ops does
+// not reach: rotate's streaming stores (an output of 8 MiB or more, into
+// a separate array, with the output start misaligned so that the kernel's
+// scalar prologue runs); to_mat3's packed stores (numbers written ahead
+// of a matrix are overwritten later and never past the last one); squad
+// track sampling with times in order (control points reused across a
+// segment); make_continuous on packed arrays; double angular_distance at
+// small angles. Bound: bit-identical to the scalar core, as in
+// test_batch_ops, except double angular_distance (relative 4ε, batch.h).
+#include <type_traits>
+
+#include "simd_support.h"
+
+namespace {
+
+template <class T> struct Api;
+template <> struct Api<float> {
+    static constexpr auto rotate = lq_batchf_rotate;
+    static constexpr auto to_mat3 = lq_batchf_to_mat3;
+    static constexpr auto track = lq_batchf_sample_track;
+};
+template <> struct Api<double> {
+    static constexpr auto rotate = lq_batchd_rotate;
+    static constexpr auto to_mat3 = lq_batchd_to_mat3;
+    static constexpr auto track = lq_batchd_sample_track;
+};
+
+// The kernels stream at 8 MiB of output; a little more, with a tail.
+template <class T> std::size_t streaming_n() { return (std::size_t(8) << 20) / (3 * sizeof(T)) + 37; }
+
+template <class T> void check_rotate_streaming()
+{
+    using Q = typename lq::simd::Types<T>::Q;
+    const std::size_t n = streaming_n<T>();
+    std::mt19937_64 g = lq::test::rng(4242);
+    std::vector<T> v(3 * n);
+    for (std::size_t i = 0; i < v.size(); ++i)
+        v[i] = static_cast<T>(lq::test::uniform(g, -4.0, 4.0));
+    v[3 * 1000 + 1] = std::numeric_limits<T>::quiet_NaN();
+    v[3 * 2000] = std::numeric_limits<T>::infinity();
+    const lq_quatd r = lq::test::random_unit_quatd(g);
+    const Q q{T(r.w), T(r.x), T(r.y), T(r.z)};
+    std::vector<T> expect(3 * n);
+    for (std::size_t i = 0; i < n; ++i)
+        lq::simd::stv(expect.data() + 3 * i, lq::simd::core_rotate(q, lq::simd::ldv(v.data() + 3 * i)));
+    lq::simd::for_each_isa([&](lq_isa) {
+        for (std::size_t mis = 0; mis < 3; ++mis) {
+            lq::simd::Buffer<T> out(3 * n + 1, mis, lq::simd::sentinel<T>());
+            ASSERT_EQ(Api<T>::rotate(q, v.data(), 0, out.data(), 0, n), LQ_OK);
+            for (std::size_t k = 0; k < 3 * n; ++k)
+                ASSERT_TRUE(lq::simd::same_value(out[k], expect[k]))
+                    << "misaligned by " << mis << ": number " << k << " is " << out[k] << ", scalar core gives "
+                    << expect[k];
+            EXPECT_EQ(out[3 * n], lq::simd::sentinel<T>()) << "written past the end";
+        }
+        // Exact in-place at the same size (no streaming: the output is the input).
+        std::vector<T> w = v;
+        ASSERT_EQ(Api<T>::rotate(q, w.data(), 0, w.data(), 0, n), LQ_OK);
+        for (std::size_t k = 0; k < 3 * n; ++k)
+            ASSERT_TRUE(lq::simd::same_value(w[k], expect[k])) << "in place: number " << k;
+    });
+}
+
+template <class T> void check_to_mat3_packed_end()
+{
+    lq::simd::for_each_isa([&](lq_isa) {
+        for (std::size_t n = 1; n <= lq::simd::kMaxN; ++n) {
+            std::mt19937_64 g = lq::test::rng(77 + n);
+            std::vector<T> q(4 * n);
+            for (std::size_t i = 0; i < n; ++i)
+                lq::simd::gen_numbers<T>(g, i, lq::simd::kClean, q.data() + 4 * i, 4, true);
+            lq::simd::Buffer<T> out(9 * n + 4, 1, lq::simd::sentinel<T>());
+            ASSERT_EQ(Api<T>::to_mat3(q.data(), 0, out.data(), 0, n), LQ_OK);
+            for (std::size_t i = 0; i < n; ++i) {
+                auto m = lq::simd::core_to_mat3(lq::simd::ldq(q.data() + 4 * i));
+                const T *e = &m.m[0][0];
+                for (int k = 0; k < 9; ++k)
+                    ASSERT_TRUE(lq::simd::same_value(out[9 * i + k], e[k])) << "n=" << n << " matrix " << i;
+            }
+            for (std::size_t k = 9 * n; k < 9 * n + 4; ++k)
+                ASSERT_EQ(out[k], lq::simd::sentinel<T>()) << "n=" << n << ": written past the end";
+        }
+    });
+}
+
+template <class T> void check_squad_sorted_times()
+{
+    using Q = typename lq::simd::Types<T>::Q;
+    const std::size_t nk = 6, n = 500;
+    std::mt19937_64 g = lq::test::rng(99);
+    std::vector<T> kt(nk), keys(4 * nk), times(n);
+    for (std::size_t j = 0; j < nk; ++j) {
+        kt[j] = static_cast<T>(j) * T(0.5);
+        lq::simd::gen_numbers<T>(g, j, lq::simd::kClean, keys.data() + 4 * j, 4, true);
+    }
+    for (std::size_t i = 0; i < n; ++i)
+        times[i] = static_cast<T>(-0.25 + 3.0 * static_cast<double>(i) / n); // before, across, after the keys
+    auto key = [&](std::size_t j) { return lq::simd::ldq(keys.data() + 4 * j); };
+    auto control = [&](std::size_t j) {
+        std::size_t jp = j > 0 ? j - 1 : 0, jn = j + 1 < nk ? j + 1 : nk - 1;
+        if constexpr (std::is_same<T, float>::value)
+            return lq_quatf_squad_control(key(jp), key(j), key(jn));
+        else
+            return lq_quatd_squad_control(key(jp), key(j), key(jn));
+    };
+    lq::simd::for_each_isa([&](lq_isa) {
+        std::vector<T> out(4 * n);
+        ASSERT_EQ(Api<T>::track(kt.data(), keys.data(), nk, LQ_TRACK_SQUAD, times.data(), out.data(), 0, n), LQ_OK);
+        for (std::size_t i = 0; i < n; ++i) {
+            const T t = times[i];
+            std::size_t k = 0;
+            T u;
+            if (!(t > kt[0])) {
+                u = T(0);
+            } else if (t >= kt[nk - 1]) {
+                k = nk - 2;
+                u = T(1);
+            } else {
+                while (kt[k + 1] <= t)
+                    ++k;
+                u = (t - kt[k]) / (kt[k + 1] - kt[k]);
+            }
+            Q want;
+            if constexpr (std::is_same<T, float>::value)
+                want = lq_quatf_squad(key(k), control(k), control(k + 1), key(k + 1), u);
+            else
+                want = lq_quatd_squad(key(k), control(k), control(k + 1), key(k + 1), u);
+            const T *o = out.data() + 4 * i;
+            ASSERT_TRUE(lq::simd::same_value(o[0], want.w) && lq::simd::same_value(o[1], want.x) &&
+                        lq::simd::same_value(o[2], want.y) && lq::simd::same_value(o[3], want.z))
+                << "sample " << i << " t=" << t;
+        }
+    });
+}
+
+// make_continuous on packed arrays (the strided case is in
+// test_batch_more): random signs, so about half the elements flip, runs of
+// flips across block boundaries, and NaN / zero elements (never flipped,
+// and the next one compared with them).
+template <class T> void check_continuous_packed()
+{
+    lq::simd::for_each_isa([&](lq_isa) {
+        for (std::size_t n : {std::size_t(1), std::size_t(17), lq::simd::kMaxN, std::size_t(1000)}) {
+            for (int kind : {lq::simd::kClean, lq::simd::kNaN, lq::simd::kZero}) {
+                std::mt19937_64 g = lq::test::rng(555 + n + static_cast<unsigned>(kind));
+                std::vector<T> q(4 * n);
+                for (std::size_t i = 0; i < n; ++i)
+                    lq::simd::gen_numbers<T>(g, i, kind, q.data() + 4 * i, 4, true);
+                std::vector<typename lq::simd::Types<T>::Q> want(n);
+                for (std::size_t i = 0; i < n; ++i)
+                    want[i] = lq::simd::ldq(q.data() + 4 * i);
+                if constexpr (std::is_same<T, float>::value) {
+                    ASSERT_EQ(lq_quatf_make_continuous(want.data(), n), LQ_OK);
+                    ASSERT_EQ(lq_batchf_make_continuous(q.data(), 0, n), LQ_OK);
+                } else {
+                    ASSERT_EQ(lq_quatd_make_continuous(want.data(), n), LQ_OK);
+                    ASSERT_EQ(lq_batchd_make_continuous(q.data(), 0, n), LQ_OK);
+                }
+                for (std::size_t i = 0; i < n; ++i) {
+                    const T *p = q.data() + 4 * i;
+                    ASSERT_TRUE(lq::simd::same_value(p[0], want[i].w) && lq::simd::same_value(p[1], want[i].x) &&
+                                lq::simd::same_value(p[2], want[i].y) && lq::simd::same_value(p[3], want[i].z))
+                        << "n=" << n << " lanes=" << lq::simd::special_name(kind) << " element " << i;
+                }
+            }
+        }
+    });
+}
+
+// Double angular_distance at small angles (and their antipodes), where
+// the polynomial atan must keep the core's relative accuracy: within
+// 4ε·d of the scalar core (batch.h).
+TEST(BatchLarge, AngularDistanceSmallAnglesDouble)
+{
+    const double angles[] = {1.0, 1e-2, 1e-4, 1e-6, 1e-8, 1e-10, 1e-12, 3.0, 3.14159};
+    std::mt19937_64 g = lq::test::rng(2718);
+    const std::size_t n = lq::simd::kMaxN;
+    std::vector<double> a(4 * n), b(4 * n), out(n), want(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const lq_quatd q = lq::test::random_unit_quatd(g);
+        const double h = 0.5 * angles[i % (sizeof angles / sizeof angles[0])];
+        lq_quatd r = lq_quatd_mul(q, lq_quatd{std::cos(h), 0.0, std::sin(h) * 0.8, std::sin(h) * 0.6});
+        if (i % 2)
+            r = lq_quatd{-r.w, -r.x, -r.y, -r.z};
+        lq::simd::stq(a.data() + 4 * i, q);
+        lq::simd::stq(b.data() + 4 * i, r);
+        want[i] = lq_quatd_angular_distance(q, r);
+    }
+    lq::simd::for_each_isa([&](lq_isa isa) {
+        ASSERT_EQ(lq_batchd_angular_distance(a.data(), 0, b.data(), 0, out.data(), n), LQ_OK);
+        for (std::size_t i = 0; i < n; ++i) {
+            if (isa == LQ_ISA_SCALAR)
+                EXPECT_TRUE(lq::simd::same_value(out[i], want[i])) << "element " << i;
+            else
+                EXPECT_LE(std::fabs(out[i] - want[i]), 4 * std::numeric_limits<double>::epsilon() * want[i])
+                    << "element " << i << ": " << out[i] << " vs " << want[i];
+        }
+    });
+}
+
+TEST(BatchLarge, ContinuousPackedFloat) { check_continuous_packed<float>(); }
+TEST(BatchLarge, ContinuousPackedDouble) { check_continuous_packed<double>(); }
+TEST(BatchLarge, RotateStreamingFloat) { check_rotate_streaming<float>(); }
+TEST(BatchLarge, RotateStreamingDouble) { check_rotate_streaming<double>(); }
+TEST(BatchLarge, ToMat3PackedEndFloat) { check_to_mat3_packed_end<float>(); }
+TEST(BatchLarge, ToMat3PackedEndDouble) { check_to_mat3_packed_end<double>(); }
+TEST(BatchLarge, SquadSortedTimesFloat) { check_squad_sorted_times<float>(); }
+TEST(BatchLarge, SquadSortedTimesDouble) { check_squad_sorted_times<double>(); }
+
+}  // namespace

@@ -1,0 +1,136 @@
+// test_batch_slerp.cpp — the guards of lq_quat?_slerp in the SIMD slerp
+// kernels, every ISA against the scalar core (DESIGN.md §4): slerp(q, q),
+// slerp(q, −q), slerp(q, −q′) at tiny angles, t outside [0, 1], non-unit
+// inputs, and NaN/zero lanes among clean ones (a lane's result never
+// depends on its neighbours).
+//
+// Bound (batch.h): each component within 4ε·(1 + 2|t − ½|) of the scalar
+// core's; the endpoints t = 0 and t = 1 bit for bit; NaN exactly where the
+// core gives NaN. The scalar ISA is bit-identical.
+#include <type_traits>
+
+#include "simd_support.h"
+
+namespace {
+
+template <class T> struct Api;
+template <> struct Api<float> {
+    static constexpr auto slerp = lq_batchf_slerp;
+    static lq_quatf core(lq_quatf a, lq_quatf b, float t) { return lq_quatf_slerp(a, b, t); }
+    static lq_quatf mul(lq_quatf a, lq_quatf b) { return lq_quatf_mul(a, b); }
+};
+template <> struct Api<double> {
+    static constexpr auto slerp = lq_batchd_slerp;
+    static lq_quatd core(lq_quatd a, lq_quatd b, double t) { return lq_quatd_slerp(a, b, t); }
+    static lq_quatd mul(lq_quatd a, lq_quatd b) { return lq_quatd_mul(a, b); }
+};
+
+template <class T> using Q = typename lq::simd::Types<T>::Q;
+
+template <class T> Q<T> to_t(lq_quatd q) { return {T(q.w), T(q.x), T(q.y), T(q.z)}; }
+
+// Runs the pairs (a[i], b[i], t[i]) as one batch under every ISA.
+template <class T>
+void check_pairs(const std::string &what, const std::vector<Q<T>> &a, const std::vector<Q<T>> &b,
+                 const std::vector<T> &t)
+{
+    SCOPED_TRACE(what);
+    const std::size_t n = a.size();
+    std::vector<T> pa(4 * n), pb(4 * n), out(4 * n);
+    for (std::size_t i = 0; i < n; ++i) {
+        lq::simd::stq(pa.data() + 4 * i, a[i]);
+        lq::simd::stq(pb.data() + 4 * i, b[i]);
+    }
+    lq::simd::for_each_isa([&](lq_isa isa) {
+        ASSERT_EQ(Api<T>::slerp(pa.data(), 0, pb.data(), 0, t.data(), out.data(), 0, n), LQ_OK);
+        for (std::size_t i = 0; i < n; ++i) {
+            const Q<T> want = Api<T>::core(a[i], b[i], t[i]);
+            const T w[4] = {want.w, want.x, want.y, want.z};
+            const bool exact = isa == LQ_ISA_SCALAR || t[i] == T(0) || t[i] == T(1);
+            const double bound =
+                exact ? 0.0
+                      : 4.0 * std::numeric_limits<T>::epsilon() * (1 + 2 * std::fabs(static_cast<double>(t[i]) - 0.5));
+            for (int k = 0; k < 4; ++k) {
+                const T got = out[4 * i + k];
+                if (std::isnan(w[k])) {
+                    EXPECT_TRUE(std::isnan(got)) << "element " << i << " component " << k;
+                    continue;
+                }
+                EXPECT_FALSE(std::isnan(got)) << "element " << i << " component " << k;
+                if (exact)
+                    EXPECT_TRUE(lq::simd::same_value(got, w[k]))
+                        << "element " << i << " t=" << t[i] << " component " << k << ": " << got << " vs " << w[k];
+                else
+                    EXPECT_LE(std::fabs(static_cast<double>(got) - static_cast<double>(w[k])), bound)
+                        << "element " << i << " t=" << t[i] << " component " << k << ": " << got << " vs " << w[k];
+            }
+        }
+    });
+}
+
+const double kTs[] = {0.0, 1.0, 0.5, 0.3, 0.75, -0.5, 1.5, -2.0, 3.0, 100.0, -250.0};
+constexpr std::size_t kNt = sizeof kTs / sizeof kTs[0];
+
+template <class T> void check_guards()
+{
+    std::mt19937_64 g = lq::test::rng(31337);
+    // 3 blocks of the widest ISA and a tail, for every family below.
+    const std::size_t n = lq::simd::kMaxN;
+    const double angles[] = {1e-1, 1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-9};
+    std::vector<Q<T>> a, b;
+    std::vector<T> t;
+    auto add = [&](Q<T> x, Q<T> y, std::size_t i) {
+        a.push_back(x);
+        b.push_back(y);
+        t.push_back(static_cast<T>(kTs[i % kNt]));
+    };
+    auto flush = [&](const std::string &what) {
+        check_pairs<T>(what, a, b, t);
+        a.clear(), b.clear(), t.clear();
+    };
+    for (std::size_t i = 0; i < n; ++i) {
+        const Q<T> q = to_t<T>(lq::test::random_unit_quatd(g));
+        add(q, q, i);
+    }
+    flush("slerp(q, q)");
+    for (std::size_t i = 0; i < n; ++i) {
+        const Q<T> q = to_t<T>(lq::test::random_unit_quatd(g));
+        add(q, Q<T>{-q.w, -q.x, -q.y, -q.z}, i);
+    }
+    flush("slerp(q, -q)");
+    for (std::size_t i = 0; i < n; ++i) {
+        const Q<T> q = to_t<T>(lq::test::random_unit_quatd(g));
+        const double h = 0.5 * angles[i % (sizeof angles / sizeof angles[0])];
+        const Q<T> r{T(std::cos(h)), T(std::sin(h) * 0.6), T(std::sin(h) * -0.8), T(0)};
+        const Q<T> qq = Api<T>::mul(q, r);
+        add(q, Q<T>{-qq.w, -qq.x, -qq.y, -qq.z}, i + i / kNt);
+    }
+    flush("slerp(q, -q') at tiny angles");
+    for (std::size_t i = 0; i < n; ++i) {
+        const Q<T> p = to_t<T>(lq::test::random_unit_quatd(g));
+        const Q<T> q = to_t<T>(lq::test::random_unit_quatd(g));
+        const T s = i % 3 == 0 ? T(3) : (i % 3 == 1 ? T(1e-3) : T(1));
+        add(Q<T>{p.w * s, p.x * s, p.y * s, p.z * s}, Q<T>{q.w / s, q.x / s, q.y / s, q.z / s}, i);
+    }
+    flush("non-unit inputs");
+    const T nan = std::numeric_limits<T>::quiet_NaN();
+    for (std::size_t i = 0; i < n; ++i) {
+        const Q<T> p = to_t<T>(lq::test::random_unit_quatd(g));
+        Q<T> q = to_t<T>(lq::test::random_unit_quatd(g));
+        if (i % 7 == 3)
+            q.y = nan;
+        if (i % 11 == 5)
+            q = Q<T>{T(0), T(0), T(0), T(0)};
+        add(p, q, i);
+        if (i % 13 == 6)
+            t.back() = nan;
+        if (i % 17 == 8)
+            t.back() = std::numeric_limits<T>::infinity();
+    }
+    flush("NaN, zero and non-finite t lanes among clean ones");
+}
+
+TEST(BatchSlerp, GuardsFloat) { check_guards<float>(); }
+TEST(BatchSlerp, GuardsDouble) { check_guards<double>(); }
+
+}  // namespace
