@@ -16,6 +16,25 @@ option(LIBQUAT_BUILD_TESTS "Build the test suite (needs GoogleTest and a C++ com
 option(LIBQUAT_BUILD_EXAMPLES "Build libquat/examples" ON)
 option(LIBQUAT_WERROR "Treat compiler warnings as errors" OFF)
 option(LIBQUAT_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+# The applications (C++17): app/common (OpenMesh), quat-verify (Embree,
+# TBB, libpng) and quat-viewer (Qt 5, VTK 9). LIBQUAT_BUILD_APPS=OFF is the
+# library-only lane: no dependency beyond a C compiler and libm.
+option(LIBQUAT_BUILD_APPS "Build app/: quat-verify and quat-viewer" ON)
+cmake_dependent_option(LIBQUAT_BUILD_VERIFY "Build quat-verify (Embree)" ON "LIBQUAT_BUILD_APPS" OFF)
+cmake_dependent_option(LIBQUAT_BUILD_VIEWER "Build quat-viewer (Qt 5 + VTK 9)" ON "LIBQUAT_BUILD_APPS" OFF)
+# libFuzzer targets in tests/fuzz (clang only); without it the same
+# targets replay their corpora as ordinary tests.
+option(LIBQUAT_FUZZ "Build tests/fuzz as libFuzzer binaries (clang)" OFF)
+if(LIBQUAT_FUZZ)
+    if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
+        message(FATAL_ERROR "LIBQUAT_FUZZ needs clang (CC=clang CXX=clang++)")
+    endif()
+    # Coverage instrumentation for everything the targets call (the
+    # library and app/common), so the fuzzer is guided through them too.
+    add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+# bench/: run on demand, never part of the test suite's pass/fail.
+option(LIBQUAT_BUILD_BENCH "Build bench/ (Google Benchmark, Eigen, GLM, cglm)" OFF)
 
 if(NOT LIBQUAT_BUILD_SHARED AND NOT LIBQUAT_BUILD_STATIC)
     message(FATAL_ERROR "at least one of LIBQUAT_BUILD_SHARED / LIBQUAT_BUILD_STATIC must be ON")
@@ -34,6 +53,16 @@ if(LIBQUAT_SANITIZE)
 endif()
 
 add_subdirectory(libquat)
+
+if(LIBQUAT_BUILD_APPS)
+    enable_language(CXX)
+    add_subdirectory(app)
+endif()
+
+if(LIBQUAT_BUILD_BENCH)
+    enable_language(CXX)
+    add_subdirectory(bench)
+endif()
 
 if(LIBQUAT_BUILD_TESTS)
     enable_language(CXX)

@@ -33,3 +33,12 @@ function(lq_add_fuzz_target name)
 endfunction()
 
 lq_add_fuzz_target(fuzz_core SOURCES fuzz_core.cpp LIBS libquat::libquat)
+
+# The parsers of untrusted input in app/common.
+if(TARGET lqapp_common)
+    lq_add_fuzz_target(fuzz_mesh_load SOURCES fuzz_mesh_load.cpp LIBS lqapp_common)
+    lq_add_fuzz_target(fuzz_rotation_input SOURCES fuzz_rotation_input.cpp LIBS lqapp_common)
+endif()
+
+# Every batch operation under every ISA against the scalar core.
+lq_add_fuzz_target(fuzz_batch SOURCES fuzz_batch.cpp LIBS libquat::libquat)
