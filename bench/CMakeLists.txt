@@ -1,0 +1,83 @@
+# bench/: libquat's batch kernels × ISA × size against Eigen, GLM, cglm and
+# a plain C loop, and the memory limit (lq_bench); the paper's
+# operation-count tables by counting (lq_opcount). Built only with
+# LIBQUAT_BUILD_BENCH=ON and run on demand (bench/run); never part of the
+# test suite.
+#
+# Flags. libquat is measured as built (the distribution's baseline flags,
+# no -march; AVX2 / AVX-512 through run-time dispatch). The peers are
+# compiled -O3 -march=x86-64-v3 (per-target options on their translation
+# units only), the flags the issue fixes for them. The harness itself
+# stays at the baseline flags: it calls both through plain C functions.
+
+find_package(benchmark REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(glm REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CGLM REQUIRED IMPORTED_TARGET cglm)
+
+set(_lq_bench_warn)
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    set(_lq_bench_warn -Wall -Wextra)
+    if(LIBQUAT_WERROR)
+        list(APPEND _lq_bench_warn -Werror)
+    endif()
+endif()
+
+# ---- the peers, at their fixed flags -----------------------------------------
+set(LQ_BENCH_PEER_FLAGS -O3 -march=x86-64-v3)
+add_library(lq_bench_peers STATIC
+    peers/peer_plainc.c
+    peers/peer_cglm.c
+    peers/peer_eigen.cpp
+    peers/peer_glm.cpp)
+target_include_directories(lq_bench_peers PUBLIC peers)
+target_link_libraries(lq_bench_peers PRIVATE Eigen3::Eigen glm::glm PkgConfig::CGLM m)
+set_target_properties(lq_bench_peers PROPERTIES C_STANDARD 99 CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+target_compile_options(lq_bench_peers PRIVATE ${LQ_BENCH_PEER_FLAGS} ${_lq_bench_warn})
+
+# ---- the benchmark harness -----------------------------------------------
+add_executable(lq_bench
+    harness/main.cpp
+    harness/benchmarks.cpp
+    harness/check_peers.cpp
+    harness/inputs.cpp)
+target_link_libraries(lq_bench PRIVATE lq_bench_peers libquat::libquat benchmark::benchmark)
+set_target_properties(lq_bench PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+target_compile_options(lq_bench PRIVATE ${_lq_bench_warn})
+
+# What the table header states about the builds.
+if(CMAKE_BUILD_TYPE)
+    string(TOUPPER "${CMAKE_BUILD_TYPE}" _lq_bt)
+    set(_lq_cflags "${CMAKE_C_FLAGS} ${CMAKE_C_FLAGS_${_lq_bt}}")
+    set(_lq_bt_name "${CMAKE_BUILD_TYPE}")
+else()
+    set(_lq_cflags "${CMAKE_C_FLAGS}")
+    set(_lq_bt_name "none")
+endif()
+string(STRIP "${_lq_cflags}" _lq_cflags)
+string(REPLACE ";" " " LQ_BENCH_INFO_PEERS "${LQ_BENCH_PEER_FLAGS}")
+set(LQ_BENCH_INFO_LIBQUAT "${_lq_bt_name} (${_lq_cflags} -ffp-contract=off -fno-math-errno), no -march; the ISA files add their own -m flags, chosen at run time")
+set(LQ_BENCH_INFO_COMPILERS "${CMAKE_C_COMPILER_ID} ${CMAKE_C_COMPILER_VERSION}, ${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}")
+configure_file(harness/build_info.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/build_info.h @ONLY)
+target_include_directories(lq_bench PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+
+# ---- operation counts ----------------------------------------------------------
+# Compiles libquat's scalar core bodies (src/core/*.inc) over a counting
+# number type. Links the static library for the core's internal helpers,
+# which the shared library does not export.
+if(TARGET libquat_static)
+    add_executable(lq_opcount opcount/opcount_main.cpp opcount/counted_core.cpp)
+    target_include_directories(lq_opcount PRIVATE ${PROJECT_SOURCE_DIR}/libquat/src/core)
+    target_link_libraries(lq_opcount PRIVATE libquat_static)
+    set_target_properties(lq_opcount PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+    # As the library: no fused multiply-adds, so the counted build's
+    # results can be checked bit for bit against it.
+    target_compile_options(lq_opcount PRIVATE ${_lq_bench_warn} -ffp-contract=off)
+else()
+    message(STATUS "bench: lq_opcount needs LIBQUAT_BUILD_STATIC=ON; not built")
+endif()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/verify/CMakeLists.txt)
+    add_subdirectory(verify)
+endif()

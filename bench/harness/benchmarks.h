@@ -1,0 +1,27 @@
+// benchmarks.h — registration of the benchmarks and the peer check.
+#ifndef LQ_BENCH_BENCHMARKS_H
+#define LQ_BENCH_BENCHMARKS_H
+
+#include "ops.h"
+
+#include <cstddef>
+#include <string>
+
+namespace lqbench {
+
+// Registers, in this order (which is the run order): libquat's batch call
+// for `op` at every ISA lq_isa_supported() reports, each peer that has
+// the operation (when with_peers), and memcpy of the bytes the operation moves. Names:
+//   lq/<op>/<f|d>/<isa>/<n>   peer/<peer>/<op>/<f|d>/<n>   memcpy/<op>/<f|d>/<n>
+template <typename T> void register_group(Op op, std::size_t n, bool with_peers);
+
+// Runs every operation of every peer on a small input and compares it
+// with libquat (orientations up to sign; Euler angles through libquat's
+// from_euler of the peer's convention). Returns "ok" or a list of the
+// disagreements, so a peer computing something else than libquat is not
+// silently compared.
+std::string check_peers();
+
+} // namespace lqbench
+
+#endif

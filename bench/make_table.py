@@ -1,0 +1,193 @@
+#!/usr/bin/env python3
+"""Turn lq_bench's Google Benchmark JSON output into the benchmark table.
+
+    make_table.py RESULTS.json [--time cpu|real]
+
+Rows: operation x precision x n. Columns: libquat ns/element at every ISA
+measured, the best peer (Eigen, GLM, cglm, the plain C loop) and its
+ns/element, ratio = best peer / best libquat (> 1: libquat is faster), the
+issue's target for that row (PASS/MISS), whether libquat's scalar ISA is no
+slower than the best peer, and the fraction of the memory limit reached
+(memcpy ns/element / best libquat ns/element). Times are medians over the
+repetitions, divided by n. Standard library only.
+"""
+import argparse
+import json
+import sys
+
+OPS = ["rotate", "rotate_soa", "rotate_each", "mul", "mul_soa", "normalize", "slerp", "nlerp",
+       "sample_track", "to_mat3", "mat3_to_quat", "from_euler", "to_euler", "transform_points"]
+ISAS = ["scalar", "sse2", "avx2", "avx512", "neon"]
+PEERS = ["eigen", "glm", "cglm", "c-loop"]
+
+# The issue's targets: (op, precision) -> list of (kind, bound, sizes or None
+# for every n). kind "ratio": best peer / best libquat >= bound; "mem":
+# memcpy / libquat >= bound.
+TARGETS = {
+    ("rotate", "f"): [("ratio", 3.0, {1000}), ("mem", 0.85, {10000000})],
+    ("rotate_each", "f"): [("ratio", 2.0, None)],
+    ("mul", "f"): [("ratio", 1.5, None)],
+    ("mul_soa", "f"): [("ratio", 2.5, None)],
+    ("slerp", "f"): [("ratio", 8.0, None)],
+    ("nlerp", "f"): [("ratio", 3.0, None)],
+    ("to_mat3", "f"): [("ratio", 2.0, None)],
+    ("normalize", "f"): [("ratio", 2.0, None)],
+    ("from_euler", "f"): [("ratio", 2.0, None)],
+    ("rotate", "d"): [("ratio", 1.3, None)],
+}
+
+
+def load(path, field):
+    try:
+        with open(path) as f:
+            data = json.load(f)
+    except OSError as e:
+        sys.exit("make_table.py: cannot read %s: %s" % (path, e.strerror))
+    except ValueError as e:
+        sys.exit("make_table.py: %s is not Google Benchmark JSON output (%s)" % (path, e))
+    if not isinstance(data, dict) or not isinstance(data.get("benchmarks"), list):
+        sys.exit("make_table.py: %s is not Google Benchmark JSON output (no \"benchmarks\" list)" % path)
+    medians, singles = {}, {}
+    for b in data["benchmarks"]:
+        if not isinstance(b, dict) or b.get("error_occurred") or "name" not in b:
+            continue
+        name = b.get("run_name", b["name"])
+        if name.endswith("/real_time"):
+            name = name[: -len("/real_time")]
+        scale = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}.get(b.get("time_unit", "ns"))
+        if scale is None or not isinstance(b.get(field), (int, float)):
+            continue
+        t = b[field] * scale
+        if b.get("run_type") == "aggregate":
+            if b.get("aggregate_name") == "median":
+                medians[name] = t
+        else:
+            singles.setdefault(name, []).append(t)
+    for name, ts in singles.items():  # runs without repetitions
+        if name not in medians:
+            ts.sort()
+            medians[name] = ts[len(ts) // 2]
+    return data.get("context", {}), medians
+
+
+def fmt_ns(x):
+    if x is None:
+        return "—"
+    if x >= 100:
+        return "%.0f" % x
+    if x >= 10:
+        return "%.1f" % x
+    if x >= 1:
+        return "%.2f" % x
+    return "%.3f" % x
+
+
+def fmt_n(n):
+    return {1000: "1e3", 100000: "1e5", 10000000: "1e7"}.get(n, str(n))
+
+
+def render(rows, headers, out):
+    widths = [max(len(h), *(len(r[i]) for r in rows)) if rows else len(h) for i, h in enumerate(headers)]
+    line = "| " + " | ".join(h.ljust(w) for h, w in zip(headers, widths)) + " |"
+    out.write(line + "\n")
+    out.write("|" + "|".join("-" * (w + 2) for w in widths) + "|\n")
+    for r in rows:
+        out.write("| " + " | ".join(c.ljust(w) for c, w in zip(r, widths)) + " |\n")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("results")
+    ap.add_argument("--time", choices=["cpu", "real"], default="cpu",
+                    help="which Google Benchmark time to report (default: cpu, robust on a shared machine)")
+    args = ap.parse_args()
+    ctx, t = load(args.results, "cpu_time" if args.time == "cpu" else "real_time")
+    if not t:
+        sys.exit("make_table.py: no benchmark results in " + args.results)
+
+    t = {k: v for k, v in t.items() if k.split("/")[0] in ("lq", "peer", "memcpy") and k.rsplit("/", 1)[-1].isdigit()}
+    if not t:
+        sys.exit("make_table.py: no lq_bench results in " + args.results)
+    sizes = sorted({int(k.rsplit("/", 1)[1]) for k in t})
+    isas = [i for i in ISAS if any(k.startswith("lq/") and k.split("/")[3] == i for k in t)]
+    out = sys.stdout
+    out.write("libquat batch kernels vs peers: ns per element (%s time, median of the repetitions / n)\n"
+              % args.time)
+    out.write("  mode %s; CPU: %s x %s MHz; load average at start %s\n" % (
+        ctx.get("lq_mode", "?"), ctx.get("num_cpus", "?"), ctx.get("mhz_per_cpu", "?"),
+        ", ".join("%.1f" % x for x in ctx.get("load_avg", [])) or "?"))
+    out.write("  libquat: %s\n" % ctx.get("lq_libquat_flags", "?"))
+    out.write("  peers (Eigen 3.4, GLM 0.9.9, cglm 0.8.8, plain C loop): %s, per-target on their files only\n"
+              % ctx.get("lq_peer_flags", "?"))
+    out.write("  compilers: %s; ISAs measured: %s\n" % (ctx.get("lq_compilers", "?"), " ".join(isas)))
+    out.write("  peer check: %s\n" % ctx.get("lq_peer_check", "?"))
+    out.write("  ratio = best peer / best libquat (> 1: libquat faster); mem = memcpy of the bytes the op\n"
+              "  moves (in + out) / best libquat, i.e. the fraction of the memory-bandwidth limit reached;\n"
+              "  sse2→avx2 = SSE2 time / AVX2 time; scalar≤peer: libquat's scalar ISA no slower than the\n"
+              "  best peer. Targets (issue): rotate ≥3× at 1e3 and ≥85% mem at 1e7, rotate_each ≥2×,\n"
+              "  mul ≥1.5×, mul_soa ≥2.5×, slerp ≥8×, nlerp ≥3×, to_mat3/normalize/from_euler ≥2×,\n"
+              "  double rotate ≥1.3× (float unless noted, every n unless noted). — : not measured / none.\n\n")
+
+    headers = ["op", "p", "n"] + isas + ["best peer", "peer ns", "ratio", "target", "scalar≤peer",
+                                          "memcpy ns", "mem", "sse2→avx2"]
+    rows, peer_rows, misses, soa_notes = [], [], [], []
+    for op in OPS:
+        for p in ("f", "d"):
+            for n in sizes:
+                lq = {i: t.get("lq/%s/%s/%s/%d" % (op, p, i, n)) for i in isas}
+                if all(v is None for v in lq.values()):
+                    continue
+                lq = {i: (v / n if v is not None else None) for i, v in lq.items()}
+                best_lq = min(v for v in lq.values() if v is not None)
+                peers = {q: t.get("peer/%s/%s/%s/%d" % (q, op, p, n)) for q in PEERS}
+                peers = {q: v / n for q, v in peers.items() if v is not None}
+                mem = t.get("memcpy/%s/%s/%d" % (op, p, n))
+                mem = mem / n if mem is not None else None
+                best_peer = min(peers, key=peers.get) if peers else None
+                ratio = peers[best_peer] / best_lq if best_peer else None
+                frac = mem / best_lq if mem is not None else None
+                verdicts = []
+                for kind, bound, only in TARGETS.get((op, p), []):
+                    if only is not None and n not in only:
+                        continue
+                    if kind == "ratio":
+                        ok = ratio is not None and ratio >= bound
+                        verdicts.append("≥%g×: %s" % (bound, "PASS" if ok else "MISS"))
+                    else:
+                        ok = frac is not None and frac >= bound
+                        verdicts.append("≥%d%% mem: %s" % (round(bound * 100), "PASS" if ok else "MISS"))
+                    if not ok:
+                        misses.append("%s/%s n=%s %s" % (op, p, fmt_n(n), verdicts[-1]))
+                scalar = lq.get("scalar")
+                scalar_ok = "—"
+                if scalar is not None and best_peer:
+                    scalar_ok = "PASS" if scalar <= peers[best_peer] else "MISS (%.2f×)" % (scalar / peers[best_peer])
+                sse_avx = "—"
+                if lq.get("sse2") and lq.get("avx2"):
+                    sse_avx = "%.2f" % (lq["sse2"] / lq["avx2"])
+                rows.append([op, p, fmt_n(n)] + [fmt_ns(lq[i]) for i in isas] + [
+                    best_peer or "—", fmt_ns(peers.get(best_peer)) if best_peer else "—",
+                    "%.2f" % ratio if ratio is not None else "—", ", ".join(verdicts) or "—", scalar_ok,
+                    fmt_ns(mem), "%.0f%%" % (100 * frac) if frac is not None else "—", sse_avx])
+                peer_rows.append([op, p, fmt_n(n)] + [fmt_ns(peers.get(q)) for q in PEERS] + [fmt_ns(best_lq)])
+                if op in ("mul_soa", "rotate_soa"):
+                    aos = op.replace("_soa", "")
+                    aos_peers = [t.get("peer/%s/%s/%s/%d" % (q, aos, p, n)) for q in PEERS]
+                    aos_peers = [v / n for v in aos_peers if v is not None]
+                    if aos_peers:
+                        soa_notes.append("%s/%s n=%s: %.2f× against the best AoS peer (%s ns), which is what "
+                                         "users of Eigen/GLM/cglm write" % (op, p, fmt_n(n),
+                                                                            min(aos_peers) / best_lq,
+                                                                            fmt_ns(min(aos_peers))))
+    render(rows, headers, out)
+    out.write("\nPeers, ns per element (best libquat for reference)\n")
+    render(peer_rows, ["op", "p", "n"] + PEERS + ["libquat"], out)
+    if soa_notes:
+        out.write("\nSoA rows are compared above with the plain C SoA loop (no other peer has SoA forms);\n")
+        for s in soa_notes:
+            out.write("  " + s + "\n")
+    out.write("\nTargets missed: %s\n" % ("none" if not misses else "; ".join(misses)))
+
+
+if __name__ == "__main__":
+    main()
