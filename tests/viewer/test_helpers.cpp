@@ -61,7 +61,7 @@ TEST(Gimbal, LockWhenTheMiddleAngleIsSingular)
     EXPECT_FALSE(quatviewer::gimbal_pose({0, near, 0}, LQ_EULER_INTRINSIC_XYZ, kPi / 180).locked);
     EXPECT_TRUE(quatviewer::gimbal_pose({0, near, 0}, LQ_EULER_INTRINSIC_XYZ, 10 * kPi / 180).locked);
     // An invalid convention gives identity parts, no lock, no crash.
-    const quatviewer::GimbalPose bad = quatviewer::gimbal_pose({1, 2, 3}, static_cast<lq_euler>(99), 1e-3);
+    const quatviewer::GimbalPose bad = quatviewer::gimbal_pose({1, 2, 3}, static_cast<lq_euler>(31), 1e-3);
     EXPECT_FALSE(bad.locked);
     EXPECT_EQ(bad.part[3].w, 0);  // value-initialised: not a rotation, never drawn as one
 }
@@ -108,7 +108,7 @@ TEST(Readouts, SchemeListHasAll27AndRoundTrips)
     const auto all = quatviewer::selectable_schemes();
     ASSERT_EQ(all.size(), 27u);
     for (std::size_t i = 0; i < all.size(); ++i) EXPECT_EQ(quatviewer::scheme_index(all[i]), static_cast<int>(i));
-    EXPECT_EQ(quatviewer::scheme_index({lqapp::Scheme::EulerLerp, static_cast<lq_euler>(40)}), -1);
+    EXPECT_EQ(quatviewer::scheme_index({lqapp::Scheme::EulerLerp, static_cast<lq_euler>(30)}), -1);
 }
 
 TEST(Readouts, TextShowsEveryForm)
