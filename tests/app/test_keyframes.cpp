@@ -281,7 +281,7 @@ TEST(Keyframes, ValidateMessages)
     t.keys[1] = euler_key(1, 0, 0, 90);
     EXPECT_EQ(t.validate(), "");
     t.keys[1].euler_convention = static_cast<lq_euler>(31);  // invalid, yet inside the enum's range (C++)
-    EXPECT_EQ(t.validate(), "key 1 has an invalid Euler convention (99)");
+    EXPECT_EQ(t.validate(), "key 1 has an invalid Euler convention (31)");
     t.keys[1].euler_convention = LQ_EULER_EXTRINSIC_XYZ;
     t.keys[1].euler[2] = std::numeric_limits<double>::infinity();
     EXPECT_EQ(t.validate(), "key 1 has a non-finite Euler angle");
