@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -192,6 +193,10 @@ struct RoundTrip {
     const char* ext;
     bool binary;
 };
+
+// Without it gtest prints the parameter's raw bytes, padding included
+// (uninitialised memory to valgrind).
+void PrintTo(const RoundTrip& r, std::ostream* os) { *os << r.ext << (r.binary ? " binary" : " ascii"); }
 
 class MeshRoundTrip : public ::testing::TestWithParam<RoundTrip> {};
 
