@@ -38,7 +38,8 @@ endif()
 add_executable(simd_isa_report isa_report.c)
 target_link_libraries(simd_isa_report PRIVATE libquat::libquat)
 
-foreach(_t batch_ops batch_more batch_large batch_slerp batch_args dispatch isa_env)
+set(_lq_simd_tests batch_ops batch_more batch_large batch_slerp batch_args dispatch isa_env)
+foreach(_t IN LISTS _lq_simd_tests)
     lq_add_gtest(simd_${_t} LABEL simd SOURCES test_${_t}.cpp)
     target_include_directories(simd_${_t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_definitions(simd_${_t} PRIVATE ${_simd_defs})
@@ -50,3 +51,12 @@ if(CMAKE_CROSSCOMPILING AND CMAKE_CROSSCOMPILING_EMULATOR)
     target_compile_definitions(simd_isa_env PRIVATE LQ_ISA_REPORT_RUNNER="'${_lq_emu}' ")
 endif()
 add_dependencies(simd_isa_env simd_isa_report)
+
+# `cmake --build <dir> --target simd_tier` builds just this tier: the CI
+# flavour stages and the NEON cross run use it, so a new test here cannot
+# be left out of their build.
+add_custom_target(simd_tier)
+foreach(_t IN LISTS _lq_simd_tests)
+    add_dependencies(simd_tier simd_${_t})
+endforeach()
+add_dependencies(simd_tier simd_isa_report)
