@@ -8,6 +8,12 @@ add_library(lqapp_common STATIC
     mesh_build.cpp
     mesh_io.cpp
     mesh_prescan.cpp
+    mesh_prescan_text.cpp
+    mesh_prescan_obj.cpp
+    mesh_prescan_off.cpp
+    mesh_prescan_ply.cpp
+    mesh_prescan_stl.cpp
+    mesh_prescan_memory.cpp
     builtin_meshes.cpp
     rotation_input.cpp
     keyframes.cpp

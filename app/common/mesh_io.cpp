@@ -1,12 +1,14 @@
 #include "common/mesh_io.h"
 
 #include "common/mesh_prescan.h"
+#include "common/mesh_prescan_memory.h"
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
 #include <OpenMesh/Core/System/omstream.hh>
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -67,7 +69,19 @@ private:
     bool err_, log_, out_;
 };
 
-std::string read_whole_file(const std::string& path)
+// Below this estimate the memory probe (a handful of /proc and /sys
+// reads) costs more than the load itself; a load that small that still
+// runs out is caught as a failed allocation.
+constexpr std::size_t kProbeThreshold = std::size_t(4) << 20;
+
+std::size_t budget_for(const LoadOptions& options, std::size_t needed)
+{
+    if (options.memory_budget != 0)
+        return options.memory_budget;
+    return needed < kProbeThreshold ? SIZE_MAX : prescan::available_memory();
+}
+
+std::string read_whole_file(const std::string& path, const LoadOptions& options)
 {
     std::error_code ec;
     const auto status = std::filesystem::status(path, ec);
@@ -80,7 +94,18 @@ std::string read_whole_file(const std::string& path)
     std::ifstream in(path, std::ios::binary);
     if (!in)
         fail(path, "cannot be opened for reading");
-    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const auto size = std::filesystem::file_size(path, ec);
+    const std::size_t expected = ec ? 0 : static_cast<std::size_t>(size);
+    // The bytes are held twice at least (here and in OpenMesh's stream).
+    const std::size_t twice = expected > SIZE_MAX / 2 ? SIZE_MAX : 2 * expected;
+    prescan::check_memory(path, twice, budget_for(options, twice), "reading it");
+    // Read in one piece (no doubling growth); a file that grew since it
+    // was measured is read to its end.
+    std::string bytes(expected, '\0');
+    in.read(bytes.data(), static_cast<std::streamsize>(expected));
+    bytes.resize(static_cast<std::size_t>(in.gcount()));
+    if (!in.bad() && in.gcount() == static_cast<std::streamsize>(expected))
+        bytes.append(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
     if (in.bad())
         fail(path, "could not be read");
     if (bytes.empty())
@@ -122,7 +147,9 @@ void read_with_openmesh(const std::string& path, const std::string& bytes, MeshF
         MuteOpenMesh mute;
         ok = OpenMesh::IO::read_mesh(om, stream, extension_of(format), opt);
     } catch (const std::bad_alloc&) {
-        fail(path, "out of memory while reading");
+        throw;  // load_mesh reports it
+    } catch (const std::length_error&) {
+        throw;
     } catch (const std::exception& e) {
         fail(path, std::string("OpenMesh failed: ") + e.what());
     } catch (...) {
@@ -205,17 +232,28 @@ Mesh load_mesh(const std::string& path, const LoadOptions& options)
         fail(path, (ext.empty() ? std::string("has no extension") : "unknown extension \"" + ext + "\"") +
                        " (expected .obj, .off, .ply or .stl)");
     }
-    const std::string bytes = read_whole_file(path);
-    const prescan::Declared declared = prescan::scan(path, bytes, format, options);
-    PolyMesh om;
-    read_with_openmesh(path, bytes, format, declared, om);
-    Mesh mesh = to_flat(path, om, declared, format, options);
-    mesh.name = std::filesystem::path(path).filename().string();
-    recompute_normals(mesh);
-    const std::string problem = validate(mesh);
-    if (!problem.empty())
-        fail(path, problem);
-    return mesh;
+    try {
+        const std::string bytes = read_whole_file(path, options);
+        const prescan::Declared declared = prescan::scan(path, bytes, format, options);
+        const std::size_t needed = prescan::estimate_load_bytes(declared, format, bytes.size());
+        prescan::check_memory(path, needed, budget_for(options, needed), "loading it");
+        Mesh mesh;
+        {
+            PolyMesh om;
+            read_with_openmesh(path, bytes, format, declared, om);
+            mesh = to_flat(path, om, declared, format, options);
+        }
+        mesh.name = std::filesystem::path(path).filename().string();
+        recompute_normals(mesh);
+        const std::string problem = validate(mesh);
+        if (!problem.empty())
+            fail(path, problem);
+        return mesh;
+    } catch (const std::bad_alloc&) {
+        fail(path, "out of memory while loading (an allocation failed)");
+    } catch (const std::length_error&) {
+        fail(path, "out of memory while loading (a size beyond what a container can hold)");
+    }
 }
 
 void save_mesh(const Mesh& mesh, const std::string& path, bool binary)

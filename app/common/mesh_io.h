@@ -36,6 +36,12 @@ struct LoadOptions {
     // its fan triangles; a declared face as at least one). 0 = no limit.
     std::size_t max_vertices = 0;
     std::size_t max_triangles = 0;
+    // Memory the load may need, in bytes; 0 = what the process can still
+    // get (the least of MemAvailable, the room left under RLIMIT_AS and
+    // RLIMIT_DATA, and a cgroup v2 memory.max − memory.current). Set it to
+    // hold a load to a budget of its own (tests use a small one); SIZE_MAX
+    // turns the check off (a failed allocation is still a MeshError).
+    std::size_t memory_budget = 0;
 };
 
 // Loads `path`, triangulates polygons (fan from the first corner, keeping
@@ -50,6 +56,9 @@ struct LoadOptions {
 //
 // What is checked before OpenMesh reads the file (it allocates whatever a
 // header declares):
+// Numbers in text formats must be whole decimal tokens that OpenMesh's
+// >> float reads in full, finite as floats ("1.5.3", "+-1", "0x10", "inf"
+// and 1e39 are refused).
 //   OBJ  text only; every "v" has three finite coordinates; every "f" has
 //        at least three non-zero indices of existing vertices (negative =
 //        relative); at least one "f". OBJ declares no counts and its
@@ -66,10 +75,27 @@ struct LoadOptions {
 //        otherwise), ending with end_header; each element's count against the bytes its
 //        properties need at least; then the body value by value: x, y, z
 //        finite, face lists of >= 3 indices in range.
-//   STL  binary when the size is exactly 84 + 50·(declared count) (even
-//        if the header starts with "solid"), otherwise ASCII starting with
-//        "solid", with complete facets of three finite vertices and an
-//        endsolid; binary coordinates must be finite.
+//   STL  binary when the size is exactly 84 + 50·(declared count), the
+//        count below 2^31 (even if the header starts with "solid"; the
+//        rule of OpenMesh's own check), otherwise ASCII in exactly the
+//        grammar OpenMesh's line reader gets right: "solid [name]", then
+//        facets of "facet normal n n n" / "outer loop" / three "vertex x y
+//        z" lines right after it / "endloop" / "endfacet", one statement
+//        per line, then "endsolid [name]" and nothing else; numbers are
+//        finite floats, keywords all lower or all upper case, names free
+//        of "outer" and "facet normal", no facet with two corners at one
+//        position. Each violation is a MeshError naming the line and what
+//        was expected; binary coordinates must be finite.
+// Memory: a file that claims or holds more than the memory allows fails
+// cleanly. Before the file is read its size is checked against the budget
+// (options.memory_budget, or what is available); after the pre-scan, an
+// upper estimate of the bytes the whole load needs (from the counts: the
+// file's bytes, OpenMesh's mesh and reader state, the returned Mesh;
+// measured per format, see mesh_prescan_memory.cpp) must fit too, else a
+// MeshError "<path>: loading it needs about X MiB, Y MiB available"
+// ("reading it needs about ..." when twice the file alone is over). An
+// allocation that fails anyway (std::bad_alloc, std::length_error) becomes
+// a MeshError "<path>: out of memory while loading", never an abort.
 // After reading, the counts must match: every declared face is there and
 // no declared vertex is missing. STL corners are merged by position (so
 // vertex_count() is the number of distinct corners). A face OpenMesh

@@ -32,6 +32,11 @@ std::string TempDir::path(const std::string& name) const { return (dir_ / name).
 std::string TempDir::write(const std::string& name, const std::string& bytes) const
 {
     const std::string p = path(name);
+    // A new file rather than a truncated one: ext4 flushes a file that was
+    // truncated and rewritten when it is closed (auto_da_alloc), which made
+    // the tests that rewrite one file thousands of times wait on the disk.
+    std::error_code ec;
+    std::filesystem::remove(p, ec);
     std::ofstream out(p, std::ios::binary);
     out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     if (!out)

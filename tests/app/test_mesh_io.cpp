@@ -351,7 +351,7 @@ TEST(MeshIo, BigEndianPlyAndExtraPlyProperties)
     // OpenMesh cannot read "nan" in any text property: refused by name.
     std::string odd = ply;
     odd.replace(odd.find("0 0 1 9 9 9"), 11, "0 0 nan 9 9 9");
-    expect_load_error(dir.write("odd.ply", odd), "vertex 3: property nz is not a finite number");
+    expect_load_error(dir.write("odd.ply", odd), "vertex 3: property nz: \"nan\" is not a finite float");
 }
 
 TEST(MeshIo, ExplicitFormatOverridesTheExtension)
@@ -482,6 +482,19 @@ TEST(MeshIoErrors, NonFiniteCoordinates)
     expect_load_error(dir.write("n.off", ascii_off("0 nan 1")), "finite");
     expect_load_error(dir.write("n.ply", ascii_ply("0 nan 1")), "finite");
     expect_load_error(dir.write("n.stl", ascii_stl("0 nan 1")), "finite");
+    // Finite as doubles but not as floats (OpenMesh's >> float fails and
+    // leaves the rest of the line unread), or not read whole by it.
+    expect_load_error(dir.write("big.obj", ascii_obj("v 0 1e39 1")), "line 5: vertex coordinate \"1e39\"");
+    expect_load_error(dir.write("big.off", ascii_off("0 1e39 1")), "vertex 3: coordinate \"1e39\"");
+    expect_load_error(dir.write("big.ply", ascii_ply("0 1e39 1")), "vertex 3: property y: \"1e39\" is not a finite float");
+    expect_load_error(dir.write("sign.obj", ascii_obj("v 0 +-1 1")), "vertex coordinate \"+-1\"");
+    expect_load_error(dir.write("dots.off", ascii_off("0 1.5.3 1")), "coordinate \"1.5.3\"");
+    // Integer-typed PLY values must be integers: >> int reads "3.5" as 3
+    // and leaves ".5" for the next value.
+    expect_load_error(dir.write("len.ply", ascii_ply("0 0 1", "4", "3.5 1 2 3")),
+                      "face 3 (list length): \"3.5\" is not an integer (the property is uchar)");
+    expect_load_error(dir.write("idx.ply", ascii_ply("0 0 1", "4", "3 1 2.0 3")),
+                      "face 3: \"2.0\" is not an integer (the property is int)");
     auto v = kTetraV;
     v[3][1] = nan;
     expect_load_error(dir.write("nb.ply", binary_ply(v, kTetraF)), "not a finite number");
