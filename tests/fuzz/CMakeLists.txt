@@ -42,3 +42,9 @@ endif()
 
 # Every batch operation under every ISA against the scalar core.
 lq_add_fuzz_target(fuzz_batch SOURCES fuzz_batch.cpp LIBS libquat::libquat)
+
+# The viewer's scene-file parser (QtCore only, no display), when the
+# viewer is configured.
+if(TARGET quat_viewer_scene)
+    lq_add_fuzz_target(fuzz_scene_file SOURCES fuzz_scene_file.cpp LIBS quat_viewer_scene)
+endif()
