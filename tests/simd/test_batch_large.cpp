@@ -6,7 +6,8 @@
 // track sampling with times in order (control points reused across a
 // segment); make_continuous on packed arrays; double angular_distance at
 // small angles. Bound: bit-identical to the scalar core, as in
-// test_batch_ops, except double angular_distance (relative 4ε, batch.h).
+// test_batch_ops, except, under a SIMD ISA, squad (24ε per component) and
+// angular_distance (relative 4ε in double, one float ulp in float; batch.h).
 #include <type_traits>
 
 #include "simd_support.h"
@@ -103,7 +104,13 @@ template <class T> void check_squad_sorted_times()
         else
             return lq_quatd_squad_control(key(jp), key(j), key(jn));
     };
-    lq::simd::for_each_isa([&](lq_isa) {
+    lq::simd::for_each_isa([&](lq_isa isa) {
+        // The SIMD kernels' three nested slerps: 24ε per component (batch.h).
+        const double tol = isa == LQ_ISA_SCALAR ? 0 : 24 * static_cast<double>(std::numeric_limits<T>::epsilon());
+        auto close = [tol](T got, T want) {
+            return lq::simd::same_value(got, want) ||
+                   std::fabs(static_cast<double>(got) - static_cast<double>(want)) <= tol;
+        };
         std::vector<T> out(4 * n);
         ASSERT_EQ(Api<T>::track(kt.data(), keys.data(), nk, LQ_TRACK_SQUAD, times.data(), out.data(), 0, n), LQ_OK);
         for (std::size_t i = 0; i < n; ++i) {
@@ -126,9 +133,14 @@ template <class T> void check_squad_sorted_times()
             else
                 want = lq_quatd_squad(key(k), control(k), control(k + 1), key(k + 1), u);
             const T *o = out.data() + 4 * i;
-            ASSERT_TRUE(lq::simd::same_value(o[0], want.w) && lq::simd::same_value(o[1], want.x) &&
-                        lq::simd::same_value(o[2], want.y) && lq::simd::same_value(o[3], want.z))
+            ASSERT_TRUE(close(o[0], want.w) && close(o[1], want.x) && close(o[2], want.y) && close(o[3], want.z))
                 << "sample " << i << " t=" << t;
+            // At the keys and outside the track, every ISA gives the key itself.
+            if (u == T(0) || u == T(1)) {
+                ASSERT_TRUE(lq::simd::same_value(o[0], want.w) && lq::simd::same_value(o[1], want.x) &&
+                            lq::simd::same_value(o[2], want.y) && lq::simd::same_value(o[3], want.z))
+                    << "sample " << i << " t=" << t;
+            }
         }
     });
 }
@@ -193,6 +205,40 @@ TEST(BatchLarge, AngularDistanceSmallAnglesDouble)
                 EXPECT_TRUE(lq::simd::same_value(out[i], want[i])) << "element " << i;
             else
                 EXPECT_LE(std::fabs(out[i] - want[i]), 4 * std::numeric_limits<double>::epsilon() * want[i])
+                    << "element " << i << ": " << out[i] << " vs " << want[i];
+        }
+    });
+}
+
+// Float angular_distance at small angles: the scalar function computes in
+// double, so does the SIMD kernel (widened), and the results are the
+// scalar ones or one float ulp from them (batch.h). Also more than one
+// widening chunk (n > 128), strided input.
+TEST(BatchLarge, AngularDistanceSmallAnglesFloat)
+{
+    const double angles[] = {1.0, 1e-2, 1e-3, 1e-4, 1e-5, 3e-6, 3.0, 3.14159};
+    std::mt19937_64 g = lq::test::rng(2719);
+    const std::size_t n = 300, stride = 5;
+    std::vector<float> a(stride * n), b(4 * n), out(n), want(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const lq_quatd q = lq::test::random_unit_quatd(g);
+        const double h = 0.5 * angles[i % (sizeof angles / sizeof angles[0])];
+        lq_quatd r = lq_quatd_mul(q, lq_quatd{std::cos(h), 0.0, std::sin(h) * 0.8, std::sin(h) * 0.6});
+        if (i % 2)
+            r = lq_quatd{-r.w, -r.x, -r.y, -r.z};
+        const lq_quatf qf{float(q.w), float(q.x), float(q.y), float(q.z)};
+        const lq_quatf rf{float(r.w), float(r.x), float(r.y), float(r.z)};
+        lq::simd::stq(a.data() + stride * i, qf);
+        lq::simd::stq(b.data() + 4 * i, rf);
+        want[i] = lq_quatf_angular_distance(qf, rf);
+    }
+    lq::simd::for_each_isa([&](lq_isa isa) {
+        ASSERT_EQ(lq_batchf_angular_distance(a.data(), stride, b.data(), 0, out.data(), n), LQ_OK);
+        for (std::size_t i = 0; i < n; ++i) {
+            if (isa == LQ_ISA_SCALAR)
+                EXPECT_TRUE(lq::simd::same_value(out[i], want[i])) << "element " << i;
+            else
+                EXPECT_LE(std::fabs(out[i] - want[i]), std::numeric_limits<float>::epsilon() * want[i])
                     << "element " << i << ": " << out[i] << " vs " << want[i];
         }
     });

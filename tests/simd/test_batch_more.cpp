@@ -127,10 +127,28 @@ template <class T> void check_soa_ops()
 TEST(BatchSoa, Float) { check_soa_ops<float>(); }
 TEST(BatchSoa, Double) { check_soa_ops<double>(); }
 
+// Under a SIMD ISA each angle may differ from the scalar function's by
+// kEulerTol·ε·π, modulo 2π (batch.h: an angle at ±π may come out on the
+// other side); flags and statuses are exact everywhere.
+constexpr double kEulerTol = 8;
+
+template <class T> bool angle_close(T got, T want, bool approx, double *worst)
+{
+    if (same_value(got, want))
+        return true;
+    if (!approx || !std::isfinite(got) || !std::isfinite(want))
+        return false;
+    const double d = std::fabs(std::remainder(static_cast<double>(got) - static_cast<double>(want), 2 * M_PI)) /
+                     (std::numeric_limits<T>::epsilon() * M_PI);
+    *worst = std::max(*worst, d);
+    return d <= kEulerTol;
+}
+
 template <class T> void check_to_euler()
 {
     using Q = typename lq::simd::Types<T>::Q;
-    lq::simd::for_each_isa([&](lq_isa) {
+    double worst = 0;
+    lq::simd::for_each_isa([&](lq_isa isa) {
         for (int c = 0; c < LQ_EULER_COUNT; ++c) {
             const lq_euler conv = static_cast<lq_euler>(c);
             for (int kind = 0; kind < lq::simd::kSpecialCount; ++kind) {
@@ -156,8 +174,10 @@ template <class T> void check_to_euler()
                 EXPECT_EQ(Soa<T>::to_euler(q.data(), 0, conv, ang.data(), 0, flags.data(), n), first);
                 for (std::size_t i = 0; i < n; ++i) {
                     for (int k = 0; k < 3; ++k)
-                        ASSERT_TRUE(same_value(ang[3 * i + static_cast<std::size_t>(k)], want[3 * i + static_cast<std::size_t>(k)]))
-                            << lq_euler_name(conv) << " element " << i;
+                        ASSERT_TRUE(angle_close(ang[3 * i + static_cast<std::size_t>(k)], want[3 * i + static_cast<std::size_t>(k)],
+                                                isa != LQ_ISA_SCALAR, &worst))
+                            << lq_euler_name(conv) << " element " << i << " angle " << k << ": "
+                            << ang[3 * i + static_cast<std::size_t>(k)] << " vs " << want[3 * i + static_cast<std::size_t>(k)];
                     ASSERT_EQ(flags[i], want_flag[i]) << lq_euler_name(conv) << " element " << i;
                 }
                 EXPECT_EQ(flags[7], 1) << lq_euler_name(conv);
@@ -167,8 +187,56 @@ template <class T> void check_to_euler()
             }
         }
     });
+    std::printf("to_euler (%s): largest angle difference to the scalar core %.2f eps*pi (bound %.0f)\n",
+                sizeof(T) == 4 ? "float" : "double", worst, kEulerTol);
 }
 
+// Near the gimbal-lock thresholds: the middle angle at its singular
+// values ± multiples of the threshold just inside and outside it. The
+// SIMD kernels must give the scalar function's flag on every one (they
+// hand lanes that close to a threshold to the scalar core).
+template <class T> void check_to_euler_thresholds()
+{
+    const double tol = std::is_same<T, float>::value ? LQ_EULER_GIMBAL_TOL_F : LQ_EULER_GIMBAL_TOL_D;
+    const double offsets[] = {0.0, 0.5, 0.999, 0.99999, 1.0, 1.00001, 1.001, 2.0, 100.0};
+    double worst = 0;
+    lq::simd::for_each_isa([&](lq_isa isa) {
+        for (int c = 0; c < LQ_EULER_COUNT; ++c) {
+            const lq_euler conv = static_cast<lq_euler>(c);
+            const bool proper = lq_euler_is_proper(conv);
+            std::mt19937_64 g = lq::test::rng(700u + static_cast<unsigned>(c));
+            std::vector<T> q;
+            for (double pole : proper ? std::vector<double>{0.0, M_PI} : std::vector<double>{M_PI / 2, -M_PI / 2})
+                for (double f : offsets)
+                    for (double side : {-1.0, 1.0}) {
+                        // A proper convention's middle angle lies in [0, π].
+                        const double mid = pole + side * f * tol;
+                        if (proper && (mid < 0 || mid > M_PI))
+                            continue;
+                        T e[3] = {static_cast<T>(lq::test::uniform(g, -3.0, 3.0)), static_cast<T>(mid),
+                                  static_cast<T>(lq::test::uniform(g, -3.0, 3.0))};
+                        const auto r = lq::simd::core_from_euler(e, conv);
+                        q.insert(q.end(), {r.w, r.x, r.y, r.z});
+                    }
+            const std::size_t n = q.size() / 4;
+            std::vector<T> ang(3 * n), want(3);
+            std::vector<int> flags(n, -1);
+            ASSERT_EQ(Soa<T>::to_euler(q.data(), 0, conv, ang.data(), 0, flags.data(), n), LQ_OK);
+            for (std::size_t i = 0; i < n; ++i) {
+                int want_flag = -1;
+                ASSERT_EQ(lq::simd::core_to_euler(lq::simd::ldq(q.data() + 4 * i), conv, want.data(), &want_flag), LQ_OK);
+                ASSERT_EQ(flags[i], want_flag) << lq_euler_name(conv) << " element " << i;
+                for (int k = 0; k < 3; ++k)
+                    ASSERT_TRUE(angle_close(ang[3 * i + static_cast<std::size_t>(k)], want[static_cast<std::size_t>(k)],
+                                            isa != LQ_ISA_SCALAR, &worst))
+                        << lq_euler_name(conv) << " element " << i << " angle " << k;
+            }
+        }
+    });
+}
+
+TEST(BatchEuler, ToEulerThresholdsFloat) { check_to_euler_thresholds<float>(); }
+TEST(BatchEuler, ToEulerThresholdsDouble) { check_to_euler_thresholds<double>(); }
 TEST(BatchEuler, ToEulerFloat) { check_to_euler<float>(); }
 TEST(BatchEuler, ToEulerDouble) { check_to_euler<double>(); }
 
@@ -205,9 +273,27 @@ typename lq::test::P<T>::Q track_oracle(const std::vector<T> &kt, const std::vec
     return P::q_slerp(key(k), key(k + 1), u);
 }
 
+// Under a SIMD ISA, slerp and squad samples come from the polynomial slerp
+// kernel: each component within tol·ε of the scalar value (absolute; unit
+// results), tol = 8 for slerp (its bound at u in [0, 1]) and kSquadTol for
+// squad's three nested slerps; nlerp is exact everywhere.
+constexpr double kSquadTol = 24;
+
+template <class T> bool track_close(T got, T want, double tol, double *worst)
+{
+    if (same_value(got, want))
+        return true;
+    if (tol == 0 || !std::isfinite(got) || !std::isfinite(want))
+        return false;
+    const double d = std::fabs(static_cast<double>(got) - static_cast<double>(want)) / std::numeric_limits<T>::epsilon();
+    *worst = std::max(*worst, d);
+    return d <= tol;
+}
+
 template <class T> void check_track()
 {
-    lq::simd::for_each_isa([&](lq_isa) {
+    double worst[3] = {0, 0, 0};
+    lq::simd::for_each_isa([&](lq_isa isa) {
         for (std::size_t nk : {1u, 2u, 3u, 7u}) {
             std::mt19937_64 g = lq::test::rng(900u + nk);
             std::vector<T> kt(nk), keys(4 * nk);
@@ -236,8 +322,10 @@ template <class T> void check_track()
                 for (std::size_t i = 0; i < n; ++i) {
                     auto want = track_oracle<T>(kt, keys, m, times[i]);
                     auto got = lq::simd::ldq(out.data() + 4 * i);
-                    ASSERT_TRUE(same_value(got.w, want.w) && same_value(got.x, want.x) && same_value(got.y, want.y) &&
-                                same_value(got.z, want.z))
+                    const double tol = isa == LQ_ISA_SCALAR || m == LQ_TRACK_NLERP ? 0 : m == LQ_TRACK_SQUAD ? kSquadTol : 8;
+                    double *w = &worst[m];
+                    ASSERT_TRUE(track_close(got.w, want.w, tol, w) && track_close(got.x, want.x, tol, w) &&
+                                track_close(got.y, want.y, tol, w) && track_close(got.z, want.z, tol, w))
                         << "keys=" << nk << " method=" << m << " t=" << times[i] << ": " << lq::test::to_string(lq::test::widen_any(got))
                         << " vs " << lq::test::to_string(lq::test::widen_any(want));
                 }
@@ -251,6 +339,9 @@ template <class T> void check_track()
             }
         }
     });
+    std::printf("sample_track (%s): largest component difference to the scalar core: slerp %.2f eps, squad %.2f "
+                "eps (bounds 8, %.0f), nlerp exact\n",
+                sizeof(T) == 4 ? "float" : "double", worst[LQ_TRACK_SLERP], worst[LQ_TRACK_SQUAD], kSquadTol);
 }
 
 TEST(BatchTrack, Float) { check_track<float>(); }

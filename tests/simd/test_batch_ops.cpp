@@ -9,7 +9,8 @@
 // match exactly (NaN matching any NaN), except under a SIMD ISA (polynomial
 // atan/sin/cos, batch.h) slerp, each component within 4ε·(1 + 2|t − ½|) of
 // the scalar core's, from_euler, within 4ε (of q or, where |w| <= 4ε, of
-// −q), and double angular_distance, within 4ε relative; NaN where the core
+// −q), and angular_distance, within 4ε relative in double and one ulp
+// (relative ε) in float; NaN where the core
 // gives NaN. Padding
 // between strided output elements must be left untouched.
 #include <type_traits>
@@ -402,11 +403,11 @@ template <class T> void run_conversion_ops()
             return Api<T>::angdist(in[0], st[0], in[1], st[1], o, n);
         };
         op.scalar = [](const T *const *in, T, T *o) { *o = lq::simd::core_angdist(ldq(in[0]), ldq(in[1])); };
-        if (std::is_same<T, double>::value) {
-            op.tol = 4;
-            op.tol_grows_with_t = false;
-            op.tol_relative = true;
-        }
+        // Double: 4ε relative; float: widened to the double kernel, one
+        // float ulp at most (relative ε).
+        op.tol = std::is_same<T, double>::value ? 4 : 1;
+        op.tol_grows_with_t = false;
+        op.tol_relative = true;
         run_op(op);
     }
 }

@@ -35,9 +35,10 @@
  * included (zero, NaN, infinite, non-unit): the batch result for a lane
  * never depends on its neighbours.
  * Accuracy: every ISA returns the scalar core's result bit for bit (NaN
- * payloads aside; slerp, from_euler and double angular_distance under a
- * SIMD ISA are the exceptions, see there), measured by tests/simd over every supported
- * ISA. The
+ * payloads aside; under a SIMD ISA slerp, sample_track's slerp and squad,
+ * from_euler, to_euler's angles and angular_distance are the exceptions,
+ * with their bounds stated there), measured by tests/simd over every
+ * supported ISA. The
  * kernels repeat the core's operations in its order and rounding (plain
  * multiplies and adds, correctly rounded sqrt and divide, no fused
  * multiply-add, in AVX2 and AVX-512 too), and send every lane that would
@@ -45,8 +46,7 @@
  * normal, max], a non-finite input, t exactly 0 or 1 in nlerp, a matrix
  * entry outside [−4, 4] in mat3_to_quat) through the scalar core.
  * LQ_ISA_SCALAR runs the same kernels one element wide (inlined plain C)
- * or loops over the core. Ops marked "SIMD" below have SIMD kernels; the
- * others run the scalar kernel under every ISA for now.
+ * or loops over the core. Every op has SIMD kernels in every SIMD ISA.
  * Speed: packed arrays (stride 0 or the element size) are transposed to
  * SoA with shuffles; other strides are gathered number by number.
  * Rotating a large packed array (8 MiB of output or more) into a separate
@@ -184,6 +184,13 @@ LQ_API lq_status lq_batchd_nlerp(const double *a, size_t a_stride, const double 
  * first (lq_batch?_make_continuous). Errors besides the common ones:
  * n_keys == 0 with n > 0, key times not strictly increasing or not
  * finite, or a bad method → LQ_ERR_BAD_ARGUMENT.
+ * SIMD: segment and u are found per sample exactly as above, then the
+ * samples are interpolated in blocks with the batch kernels: NLERP bit
+ * for bit; SLERP within lq_batch?_slerp's bound (8ε per component at
+ * most); SQUAD, three nested slerps, within 24ε per component (measured
+ * maximum 1ε). At u = 0 or 1 (a key time, or outside the track) every
+ * scheme returns the key as the scalar function does, bit for bit.
+ * LQ_ISA_SCALAR: the scalar functions, bit for bit.
  */
 LQ_API lq_status lq_batchf_sample_track(const float *key_times, const float *keys, size_t n_keys,
                                         lq_track_interp method, const float *times, float *out,
@@ -230,7 +237,14 @@ LQ_API lq_status lq_batchd_from_euler(const double *angles, size_t angles_stride
  * as the scalar function writes it. Returns LQ_ERR_BAD_CONVENTION (nothing
  * written) for an invalid conv; otherwise the status of the lowest-index
  * element that failed (LQ_ERR_NOT_FINITE or LQ_ERR_ZERO_NORM), or LQ_OK
- * when none did. gimbal_lock must not overlap the other arrays. */
+ * when none did. gimbal_lock must not overlap the other arrays.
+ * SIMD, with a polynomial atan2 and a square root in place of libm's
+ * atan2 and hypot: flags and statuses are the scalar function's exactly
+ * (lanes within 64ε of a gimbal-lock threshold, non-finite, or with |q|
+ * outside [0.55, 1.8] take the scalar function), each angle within
+ * 8ε·π of the scalar function's modulo 2π (measured maximum 2.6ε·π; an
+ * angle at ±π may come out as the other end of (−π, π]).
+ * LQ_ISA_SCALAR: the scalar function, bit for bit. */
 LQ_API lq_status lq_batchf_to_euler(const float *q, size_t q_stride, lq_euler conv, float *angles,
                                     size_t angles_stride, int *gimbal_lock, size_t n);
 LQ_API lq_status lq_batchd_to_euler(const double *q, size_t q_stride, lq_euler conv, double *angles,
@@ -243,7 +257,9 @@ LQ_API lq_status lq_batchd_to_euler(const double *q, size_t q_stride, lq_euler c
  * bit-identical: within 4ε·out[i] of the scalar function's result
  * (relative; measured maximum 2ε), small angles included; zero,
  * subnormal, huge or non-finite input takes the scalar function
- * (bit-identical). Float: the scalar function (it computes in double).
+ * (bit-identical). Float: the scalar function computes in double, and so
+ * does the SIMD kernel (inputs widened, the double kernel, results
+ * rounded): the scalar result or one float ulp from it.
  * LQ_ISA_SCALAR: the scalar function, bit for bit. */
 LQ_API lq_status lq_batchf_angular_distance(const float *a, size_t a_stride, const float *b,
                                             size_t b_stride, float *out, size_t n);

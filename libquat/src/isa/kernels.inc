@@ -13,9 +13,10 @@
  * one streams its stores past the cache (LQ_NT_MIN_BYTES).
  *
  * Results are bit-identical to the scalar core, except those of the
- * kernels in the #ifndef LQ_KERNELS_EXACT_ONLY section (slerp, from_euler, double
- * angular_distance: polynomials for libm, bounds in batch.h), which the
- * scalar table therefore leaves out: every other kernel repeats the
+ * kernels in the #ifndef LQ_KERNELS_EXACT_ONLY section (slerp, from_euler,
+ * double angular_distance, and in kernels_track.inc and
+ * kernels_to_euler.inc sample_track and to_euler: polynomials for libm,
+ * bounds in batch.h), which the scalar table therefore leaves out: every other kernel repeats the
  * scalar function's operations in its order and rounding (plain multiply
  * and add, no fused multiply-add; the ISA files are compiled without
  * floating-point contraction; SSE/AVX/NEON sqrt and divide are correctly
@@ -730,7 +731,17 @@ static inline void LOCAL(k_unitize)(V *w, V *x, V *y, V *z, M *ok)
     *z = VOP(sel)(keep, *z, VOP(div)(*z, nrm));
 }
 
-static void LOCAL(k_slerp)(const R *a, size_t as, const R *b, size_t bs, const R *t, R *o, size_t os, size_t n)
+/* One element through the scalar core. */
+static inline Q LOCAL(k_slerp1)(Q a, Q b, R t, int shortest)
+{
+    return shortest ? QF(slerp)(a, b, t) : QF(slerp_long)(a, b, t);
+}
+
+/* shortest: slerp (b negated when a·b < 0); else slerp_long (the arc as
+ * given: squad's inner interpolations). Inlined into both with the flag
+ * constant. */
+static inline void LOCAL(k_slerp_gen)(const R *a, size_t as, const R *b, size_t bs, const R *t, R *o, size_t os,
+                                      size_t n, int shortest)
 {
     size_t i = 0;
     const V zero = VOP(set1)(RC(0.0)), one = VOP(set1)(RC(1.0)), half = VOP(set1)(RC(0.5));
@@ -744,7 +755,8 @@ static void LOCAL(k_slerp)(const R *a, size_t as, const R *b, size_t bs, const R
         LOCAL(k_unitize)(&aw, &ax, &ay, &az, &ok);
         LOCAL(k_unitize)(&bw, &bx, &by, &bz, &ok2);
         ok = VOP(mand)(ok, ok2);
-        flip = VOP(lt)(KADD(KADD(KADD(KMUL(aw, bw), KMUL(ax, bx)), KMUL(ay, by)), KMUL(az, bz)), zero);
+        flip = shortest ? VOP(lt)(KADD(KADD(KADD(KMUL(aw, bw), KMUL(ax, bx)), KMUL(ay, by)), KMUL(az, bz)), zero)
+                        : VOP(lt)(one, zero);
         bw = VOP(sel)(flip, VOP(neg)(bw), bw);
         bx = VOP(sel)(flip, VOP(neg)(bx), bx);
         by = VOP(sel)(flip, VOP(neg)(by), by);
@@ -784,7 +796,7 @@ static void LOCAL(k_slerp)(const R *a, size_t as, const R *b, size_t bs, const R
         if (VOP(bits)(ok) != KFULL) {
             size_t j;
             for (j = i; j < i + VW; ++j)
-                LOCAL(st_q)(o + j * os, QF(slerp)(LOCAL(ld_q)(a + j * as), LOCAL(ld_q)(b + j * bs), t[j]));
+                LOCAL(st_q)(o + j * os, LOCAL(k_slerp1)(LOCAL(ld_q)(a + j * as), LOCAL(ld_q)(b + j * bs), t[j], shortest));
             continue;
         }
         rw = VOP(sel)(at0, aw, VOP(sel)(at1, bw, KMUL(rw, rr)));
@@ -794,8 +806,19 @@ static void LOCAL(k_slerp)(const R *a, size_t as, const R *b, size_t bs, const R
         VOP(st4)(o + i * os, os, rw, rx, ry, rz);
     }
     for (; i < n; ++i)
-        LOCAL(st_q)(o + i * os, QF(slerp)(LOCAL(ld_q)(a + i * as), LOCAL(ld_q)(b + i * bs), t[i]));
+        LOCAL(st_q)(o + i * os, LOCAL(k_slerp1)(LOCAL(ld_q)(a + i * as), LOCAL(ld_q)(b + i * bs), t[i], shortest));
 }
+
+static void LOCAL(k_slerp)(const R *a, size_t as, const R *b, size_t bs, const R *t, R *o, size_t os, size_t n)
+{
+    LOCAL(k_slerp_gen)(a, as, b, bs, t, o, os, n, 1);
+}
+
+static void LOCAL(k_slerp_long)(const R *a, size_t as, const R *b, size_t bs, const R *t, R *o, size_t os, size_t n)
+{
+    LOCAL(k_slerp_gen)(a, as, b, bs, t, o, os, n, 0);
+}
+
 /* ---- Euler angles → quaternion (lq_quat?_from_euler) --------------------
  * The core's product of the three axis rotations (cos h, sin h e_axis),
  * h = angle/2, in its order and rounding, with k_sincos for libm's sin and
@@ -901,6 +924,9 @@ static void LOCAL(k_angular_distance)(const R *a, size_t as, const R *b, size_t 
         KS(angular_distance)(a + i * as, as, b + i * bs, bs, o + i, n - i);
 }
 #endif
+
+#include "kernels_track.inc"
+#include "kernels_to_euler.inc"
 
 #endif /* LQ_KERNELS_EXACT_ONLY */
 

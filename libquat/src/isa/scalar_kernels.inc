@@ -5,6 +5,7 @@
  * SIMD table. Compiled once per precision by isa_scalar.c.
  */
 #include "elem.inc"
+#include "track_common.inc"
 
 void KS(rotate)(Q q, const R *v, size_t vs, R *o, size_t os, size_t n)
 {
@@ -117,39 +118,6 @@ void KS(nlerp)(const R *a, size_t as, const R *b, size_t bs, const R *t, R *o, s
     size_t i;
     for (i = 0; i < n; ++i)
         LOCAL(st_q)(o + i * os, QF(nlerp)(LOCAL(ld_q)(a + i * as), LOCAL(ld_q)(b + i * bs), t[i]));
-}
-
-/* Shoemake's control point of key j, the end key standing in for a
- * missing neighbour. */
-static Q LOCAL(track_control)(const R *keys, size_t nk, size_t j)
-{
-    size_t jp = j > 0 ? j - 1 : 0;
-    size_t jn = j + 1 < nk ? j + 1 : nk - 1;
-    return QF(squad_control)(LOCAL(ld_q)(keys + 4 * jp), LOCAL(ld_q)(keys + 4 * j), LOCAL(ld_q)(keys + 4 * jn));
-}
-
-/* Segment k (key_times[k] <= t < key_times[k+1]) by bisection, and the
- * local parameter u; clamped to u = 0 / u = 1 outside the track. */
-static size_t LOCAL(track_segment)(const R *kt, size_t nk, R t, R *u)
-{
-    size_t lo = 0, hi = nk - 1;
-    if (!(t > kt[0])) {
-        *u = RC(0.0);
-        return 0;
-    }
-    if (t >= kt[nk - 1]) {
-        *u = RC(1.0);
-        return nk - 2;
-    }
-    while (hi - lo > 1) {
-        size_t mid = lo + (hi - lo) / 2;
-        if (kt[mid] <= t)
-            lo = mid;
-        else
-            hi = mid;
-    }
-    *u = (t - kt[lo]) / (kt[lo + 1] - kt[lo]);
-    return lo;
 }
 
 void KS(sample_track)(const R *kt, const R *keys, size_t nk, lq_track_interp method, const R *times, R *o,

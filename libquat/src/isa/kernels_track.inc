@@ -1,0 +1,77 @@
+/*
+ * kernels_track.inc — sampling a keyframe track at n times
+ * (lq_batch?_sample_track) with this ISA's interpolation kernels. Part of
+ * kernels.inc's approximate section; compiled once per precision.
+ *
+ * The samples go in chunks: for each sample the segment and its local
+ * parameter u come from the scalar kernel's own search (track_common.inc,
+ * so segment and u are those of the scalar path bit for bit), the
+ * segment's keys are copied into packed chunk arrays, and the chunk is
+ * interpolated by the block kernels: k_nlerp (bit-identical to the core),
+ * k_slerp, or for squad Shoemake's three slerps
+ *   squad(a, s_a, s_b, b; u) = slerp_long(slerp_long(a, b, u),
+ *                                         slerp_long(s_a, s_b, u), 2u(1 − u))
+ * (lq_quat?_squad, in its order). Control points are computed once per
+ * segment run, as in the scalar kernel. A NaN time gives the NaN
+ * quaternion; a track of one key gives that key normalised, both as in
+ * the scalar kernel. Bounds: those of the interpolation kernels used
+ * (batch.h).
+ */
+#include "track_common.inc"
+
+/* Samples per chunk: the squad buffers take 16·LQ_TRACK_CHUNK + 2·LQ_TRACK_CHUNK reals. */
+#define LQ_TRACK_CHUNK 64
+
+static void LOCAL(k_sample_track)(const R *kt, const R *keys, size_t nk, lq_track_interp method, const R *times,
+                                  R *o, size_t os, size_t n)
+{
+    R qa[4 * LQ_TRACK_CHUNK], qb[4 * LQ_TRACK_CHUNK], u[LQ_TRACK_CHUNK];
+    R ca[4 * LQ_TRACK_CHUNK], cb[4 * LQ_TRACK_CHUNK], pa[4 * LQ_TRACK_CHUNK], pb[4 * LQ_TRACK_CHUNK];
+    R w[LQ_TRACK_CHUNK];
+    size_t ctrl_k = (size_t)-1, i = 0;
+    Q ctrl_a = QF(identity)(), ctrl_b = QF(identity)();
+    if (nk == 1) {
+        KS(sample_track)(kt, keys, nk, method, times, o, os, n);
+        return;
+    }
+    while (i < n) {
+        const size_t m = n - i < LQ_TRACK_CHUNK ? n - i : LQ_TRACK_CHUNK;
+        size_t j;
+        for (j = 0; j < m; ++j) {
+            const R t = times[i + j];
+            /* A NaN time samples the first key here and is overwritten below. */
+            const size_t k = t != t ? 0 : LOCAL(track_segment)(kt, nk, t, &u[j]);
+            if (t != t)
+                u[j] = RC(0.0);
+            LOCAL(st_q)(qa + 4 * j, LOCAL(ld_q)(keys + 4 * k));
+            LOCAL(st_q)(qb + 4 * j, LOCAL(ld_q)(keys + 4 * (k + 1)));
+            if (method == LQ_TRACK_SQUAD) {
+                if (k != ctrl_k) {
+                    ctrl_a = LOCAL(track_control)(keys, nk, k);
+                    ctrl_b = LOCAL(track_control)(keys, nk, k + 1);
+                    ctrl_k = k;
+                }
+                LOCAL(st_q)(ca + 4 * j, ctrl_a);
+                LOCAL(st_q)(cb + 4 * j, ctrl_b);
+                w[j] = RC(2.0) * u[j] * (RC(1.0) - u[j]);
+            }
+        }
+        if (method == LQ_TRACK_NLERP) {
+            LOCAL(k_nlerp)(qa, 4, qb, 4, u, o + i * os, os, m);
+        } else if (method == LQ_TRACK_SQUAD) {
+            LOCAL(k_slerp_long)(qa, 4, qb, 4, u, pa, 4, m);
+            LOCAL(k_slerp_long)(ca, 4, cb, 4, u, pb, 4, m);
+            LOCAL(k_slerp_long)(pa, 4, pb, 4, w, o + i * os, os, m);
+        } else {
+            LOCAL(k_slerp)(qa, 4, qb, 4, u, o + i * os, os, m);
+        }
+        for (j = 0; j < m; ++j)
+            if (times[i + j] != times[i + j]) {
+                const R nan = (R)NAN;
+                LOCAL(st_q)(o + (i + j) * os, QF(make)(nan, nan, nan, nan));
+            }
+        i += m;
+    }
+}
+
+#undef LQ_TRACK_CHUNK
