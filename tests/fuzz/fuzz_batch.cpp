@@ -67,6 +67,14 @@ struct Batch;
             return lq_batch##S##_angular_distance(a, as, b, bs, o, n);                              \
         }                                                                                           \
         static T angular_distance1(quat a, quat b) { return lq_quat##S##_angular_distance(a, b); }  \
+        static lq_status to_euler(const T* q, size_t qs, lq_euler c, T* a, size_t as, int* g,       \
+                                  size_t n) {                                                       \
+            return lq_batch##S##_to_euler(q, qs, c, a, as, g, n);                                   \
+        }                                                                                           \
+        static lq_status track(const T* kt, const T* k, size_t nk, lq_track_interp m, const T* t,   \
+                               T* o, size_t os, size_t n) {                                         \
+            return lq_batch##S##_sample_track(kt, k, nk, m, t, o, os, n);                           \
+        }                                                                                           \
     };
 LQFUZZ_BATCH(float, f)
 LQFUZZ_BATCH(double, d)
@@ -116,7 +124,7 @@ template <class T>
 void run(Input& in) {
     using A = Api<T>;
     using B = Batch<T>;
-    const int op = in.byte() % 11;
+    const int op = in.byte() % 13;
     const size_t n = in.byte() % 52;
     const size_t extra = in.byte() % 3;  // 0: packed, else padding per element
     auto stride = [&](size_t width) { return extra ? width + extra : 0; };
@@ -129,7 +137,8 @@ void run(Input& in) {
     std::vector<T> out((n ? n : 1) * (16 + extra), T(0));
     auto out_at = [&](size_t width, size_t i) { return &out[i * (width + extra)]; };
     const char* names[] = {"rotate", "rotate_each", "mul", "normalize", "inverse", "slerp",
-                           "nlerp", "to_mat3", "mat3_to_quat", "from_euler", "angular_distance"};
+                           "nlerp", "to_mat3", "mat3_to_quat", "from_euler", "angular_distance",
+                           "to_euler", "sample_track"};
     lq_status st = LQ_OK;
     switch (op) {
         case 0: {
@@ -209,6 +218,66 @@ void run(Input& in) {
                 const auto r = A::mat3_to_quat(mi);
                 const T want[4] = {r.w, r.x, r.y, r.z};
                 expect_close(out_at(4, i), want, 4, names[op], i);
+            }
+            break;
+        }
+        case 11: {
+            // Angles compared modulo 2π (batch.h: an angle at ±π may come
+            // out as the other end); gimbal flags and the status exactly.
+            const auto conv = static_cast<lq_euler>(in.byte() % 24);
+            const auto q = filled(4);
+            std::vector<int> flags(n ? n : 1, -1);
+            st = B::to_euler(q.data(), stride(4), conv, out.data(), stride(3), flags.data(), n);
+            lq_status first = LQ_OK;
+            for (size_t i = 0; i < n; ++i) {
+                T want[3];
+                int want_flag = -1;
+                const lq_status s = A::to_euler(load_q(at(q, 4, i)), conv, want, &want_flag);
+                if (s != LQ_OK && first == LQ_OK) first = s;
+                note_inputs<T>({at(q, 4, i)}, {4});
+                const T* got = out_at(3, i);
+                for (int k = 0; k < 3; ++k) {
+                    const bool ok = std::isnan(want[k])
+                                        ? std::isnan(got[k])
+                                        : std::fabs(std::remainder(double(got[k]) - double(want[k]), 2 * M_PI)) <=
+                                              64 * std::numeric_limits<T>::epsilon() * M_PI;
+                    if (!ok) {
+                        const T w1[1] = {want[k]};
+                        expect_close(&got[k], w1, 1, names[op], i);
+                    }
+                }
+                LQFUZZ_CHECK(flags[i] == want_flag, "to_euler: the batch gimbal flag is the scalar one");
+            }
+            LQFUZZ_CHECK(st == first, "to_euler: the batch status is the first scalar failure");
+            st = LQ_OK;
+            break;
+        }
+        case 12: {
+            // Against the scalar ISA's kernel (a loop over the core, which
+            // the simd tier holds bit-identical to it): any keys, any
+            // times, 1 to 6 keys at increasing times.
+            const size_t nk = 1 + in.byte() % 6;
+            const auto method = static_cast<lq_track_interp>(in.byte() % 3);
+            std::vector<T> kt(nk), keys(4 * nk);
+            T time = in.number<T>();
+            if (!std::isfinite(time) || std::fabs(time) > T(1e6)) time = 0;
+            for (size_t j = 0; j < nk; ++j) {
+                kt[j] = time;
+                time += T(0.25) + T(in.byte() % 16) * T(0.25);
+            }
+            for (auto& x : keys) x = in.number<T>();
+            const auto t = filled(1);
+            std::vector<T> tt(n ? n : 1), want((n ? n : 1) * 4);
+            for (size_t i = 0; i < n; ++i) tt[i] = *at(t, 1, i);
+            st = B::track(kt.data(), keys.data(), nk, method, tt.data(), out.data(), stride(4), n);
+            const lq_isa forced = lq_isa_active();
+            LQFUZZ_CHECK(lq_isa_force(LQ_ISA_SCALAR) == LQ_OK, "lq_isa_force(LQ_ISA_SCALAR)");
+            const lq_status ws = B::track(kt.data(), keys.data(), nk, method, tt.data(), want.data(), 0, n);
+            LQFUZZ_CHECK(lq_isa_force(forced) == LQ_OK, "lq_isa_force back");
+            LQFUZZ_CHECK(st == ws, "sample_track: the status under every ISA is the scalar one");
+            for (size_t i = 0; i < n && st == LQ_OK; ++i) {
+                note_inputs<T>({&tt[i]}, {1});
+                expect_close(out_at(4, i), &want[4 * i], 4, names[op], i);
             }
             break;
         }
