@@ -46,6 +46,7 @@ target_compile_options(quat_viewer_scene PRIVATE ${_viewer_warnings})
 add_library(quat_viewer_core STATIC
     animation_clock.cpp
     display_check.cpp
+    export_options_dialog.cpp
     export_run.cpp
     gimbal_view.cpp
     keyframe_editor.cpp

@@ -81,6 +81,7 @@ KeyframeEditor::KeyframeEditor(QWidget* parent) : QWidget(parent)
 {
     auto* layout = new QVBoxLayout(this);
     list_ = new QListWidget;
+    list_->setObjectName("key_list");
     list_->setMinimumHeight(90);
     layout->addWidget(list_);
     auto* buttons = new QHBoxLayout;
@@ -88,19 +89,26 @@ KeyframeEditor::KeyframeEditor(QWidget* parent) : QWidget(parent)
     remove_ = new QPushButton("Remove");
     up_ = new QPushButton("Up");
     down_ = new QPushButton("Down");
+    add_->setObjectName("key_add");
+    remove_->setObjectName("key_remove");
+    up_->setObjectName("key_up");
+    down_->setObjectName("key_down");
     for (QPushButton* b : {add_, remove_, up_, down_}) buttons->addWidget(b);
     layout->addLayout(buttons);
 
     auto* form = new QFormLayout;
     time_ = spin(-1e6, 1e6, 3, 0.1);
+    time_->setObjectName("key_time");
     form->addRow("Time (s)", time_);
     convention_ = new QComboBox;
+    convention_->setObjectName("key_convention");
     for (int c = 0; c < LQ_EULER_COUNT; ++c) convention_->addItem(lq_euler_name(static_cast<lq_euler>(c)));
     convention_->setCurrentIndex(LQ_EULER_INTRINSIC_XYZ);
     form->addRow("Euler convention", convention_);
     auto* euler_row = new QHBoxLayout;
     for (auto& s : euler_) {
         s = spin(-3600, 3600, 3, 5);
+        s->setObjectName(QString("key_euler_%1").arg(&s - euler_.data()));
         s->setSuffix("°");
         euler_row->addWidget(s);
     }
@@ -108,20 +116,24 @@ KeyframeEditor::KeyframeEditor(QWidget* parent) : QWidget(parent)
     auto* axis_row = new QHBoxLayout;
     for (auto& s : axis_) {
         s = spin(-1e3, 1e3, 4, 0.1);
+        s->setObjectName(QString("key_axis_%1").arg(&s - axis_.data()));
         axis_row->addWidget(s);
     }
     angle_ = spin(-3600, 3600, 3, 5);
+    angle_->setObjectName("key_angle");
     angle_->setSuffix("°");
     axis_row->addWidget(angle_);
     form->addRow("Axis, angle", axis_row);
     auto* quat_row = new QHBoxLayout;
     for (auto& s : quat_) {
         s = spin(-1e3, 1e3, 6, 0.05);
+        s->setObjectName(QString("key_quat_%1").arg(&s - quat_.data()));
         quat_row->addWidget(s);
     }
     form->addRow("Quat w,x,y,z", quat_row);
     layout->addLayout(form);
     message_ = new QLabel;
+    message_->setObjectName("key_message");
     message_->setWordWrap(true);
     layout->addWidget(message_);
     layout->addStretch(1);

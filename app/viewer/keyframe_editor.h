@@ -4,6 +4,9 @@
 // the other two at once. An edit that would make the track unusable (time
 // not between its neighbours, zero axis or quaternion) is refused with a
 // message and the key keeps its last valid value.
+// Object names: key_list, key_add, key_remove, key_up, key_down, key_time,
+// key_convention, key_euler_<0..2>, key_axis_<0..2>, key_angle,
+// key_quat_<0..3> (w, x, y, z), key_message.
 #pragma once
 
 #include "common/keyframes.h"

@@ -19,6 +19,7 @@
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QDragEnterEvent>
+#include <QDir>
 #include <QDropEvent>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -43,7 +44,6 @@ namespace {
 
 constexpr int kSliderSteps = 1000;
 constexpr int kMaxRecent = 8;
-enum ExportKind { kExportScreenshot, kExportFrames, kExportVideo };
 
 }  // namespace
 
@@ -57,6 +57,7 @@ MainWindow::MainWindow(SceneModel model, const Options& options, QWidget* parent
     auto* layout = new QVBoxLayout(central);
     layout->setContentsMargins(2, 2, 2, 2);
     vtk_widget_ = new QVTKOpenGLNativeWidget;
+    vtk_widget_->setObjectName("scene_views");
     window_ = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
     vtk_widget_->setRenderWindow(window_);
     vtk_widget_->setMinimumSize(320, 200);
@@ -96,24 +97,36 @@ MainWindow::MainWindow(SceneModel model, const Options& options, QWidget* parent
 
 MainWindow::~MainWindow() = default;
 
+const ViewStrip& MainWindow::strip() const
+{
+    return *strip_;
+}
+
 QWidget* MainWindow::build_transport()
 {
     auto* bar = new QWidget;
     auto* h = new QHBoxLayout(bar);
     h->setContentsMargins(4, 0, 4, 0);
     auto* back = new QPushButton("◀");
+    back->setObjectName("step_back");
     back->setToolTip("Step back (Left)");
     play_ = new QPushButton("Play");
+    play_->setObjectName("play");
     play_->setToolTip("Play / pause (Space)");
     auto* fwd = new QPushButton("▶");
+    fwd->setObjectName("step_forward");
     fwd->setToolTip("Step forward (Right)");
     slider_ = new QSlider(Qt::Horizontal);
+    slider_->setObjectName("timeline");
     slider_->setRange(0, kSliderSteps);
     slider_->setToolTip("Scrub the timeline");
     time_label_ = new QLabel;
+    time_label_->setObjectName("time_label");
     time_label_->setMinimumWidth(120);
     loop_ = new QCheckBox("Loop");
+    loop_->setObjectName("loop");
     speed_ = new QDoubleSpinBox;
+    speed_->setObjectName("speed");
     speed_->setRange(0.05, 20);
     speed_->setSingleStep(0.25);
     speed_->setSuffix("×");
@@ -137,8 +150,11 @@ QWidget* MainWindow::build_transport()
         clock_.pause();
     });
     connect(slider_, &QSlider::sliderReleased, this, [this] { slider_moving_ = false; });
+    // Every change of the value that show_time did not make (it blocks the
+    // signal) came from the user — a drag, a click on the groove, a key or
+    // the wheel — and scrubs: pause and go to that time.
     connect(slider_, &QSlider::valueChanged, this, [this](int v) {
-        if (!slider_moving_) return;
+        clock_.pause();
         clock_.set_time(clock_.start() + (clock_.end() - clock_.start()) * v / kSliderSteps);
     });
     return bar;
@@ -147,6 +163,7 @@ QWidget* MainWindow::build_transport()
 void MainWindow::build_docks()
 {
     readouts_ = new Readouts;
+    readouts_->setObjectName("readouts_panel");
     auto* rd = new QDockWidget("Views and readouts", this);
     rd->setObjectName("readouts");
     rd->setWidget(readouts_);
@@ -160,6 +177,7 @@ void MainWindow::build_docks()
     });
 
     editor_ = new KeyframeEditor;
+    editor_->setObjectName("keyframe_editor");
     auto* ed = new QDockWidget("Keyframes", this);
     ed->setObjectName("keyframes");
     ed->setWidget(editor_);
@@ -175,6 +193,7 @@ void MainWindow::build_docks()
     });
 
     plots_ = new Plots(model_);
+    plots_->setObjectName("plots_panel");
     auto* pd = new QDockWidget("Plots", this);
     pd->setObjectName("plots");
     pd->setWidget(plots_);
@@ -182,6 +201,7 @@ void MainWindow::build_docks()
     addDockWidget(Qt::BottomDockWidgetArea, pd);
 
     gimbal_ = new GimbalView;
+    gimbal_->setObjectName("gimbal_panel");
     auto* gd = new QDockWidget("Gimbal", this);
     gd->setObjectName("gimbal");
     gd->setWidget(gimbal_);
@@ -199,13 +219,14 @@ void MainWindow::build_menus()
         if (path.isEmpty()) return;
         s.setValue("dirs/mesh", QFileInfo(path).absolutePath());
         open_mesh(path);
-    }, QKeySequence::Open);
+    }, QKeySequence::Open)->setObjectName("action_open_mesh");
     QMenu* builtin = file->addMenu("Built-in &mesh");
     for (const std::string& name : lqapp::builtin_mesh_names()) {
         const QString n = QString::fromStdString(name);
         builtin->addAction(n, this, [this, n] { open_mesh(n); });
     }
     recent_menu_ = file->addMenu("&Recent files");
+    recent_menu_->setObjectName("recent_menu");
     update_recent_menu();
     file->addSeparator();
     file->addAction("Open &scene…", this, [this] {
@@ -215,19 +236,25 @@ void MainWindow::build_menus()
         if (path.isEmpty()) return;
         s.setValue("dirs/scene", QFileInfo(path).absolutePath());
         open_scene(path);
-    });
-    file->addAction("Save scene &as…", this, &MainWindow::save_scene_dialog, QKeySequence::SaveAs);
+    })->setObjectName("action_open_scene");
+    file->addAction("Save scene &as…", this, &MainWindow::save_scene_dialog, QKeySequence::SaveAs)
+        ->setObjectName("action_save_scene");
     file->addSeparator();
-    file->addAction("Export s&creenshot…", this, [this] { export_dialog(kExportScreenshot); });
-    file->addAction("Export &frames…", this, [this] { export_dialog(kExportFrames); });
-    file->addAction("Export &video (Ogg Theora)…", this, [this] { export_dialog(kExportVideo); });
+    file->addAction("Export s&creenshot…", this, &MainWindow::screenshot_dialog)->setObjectName("action_export_screenshot");
+    file->addAction("Export &frames…", this, [this] { export_dialog(ExportKind::Frames); })
+        ->setObjectName("action_export_frames");
+    file->addAction("Export &video (Ogg Theora)…", this, [this] { export_dialog(ExportKind::Video); })
+        ->setObjectName("action_export_video");
     file->addSeparator();
     file->addAction("&Quit", this, &QWidget::close, QKeySequence::Quit);
 
     QMenu* play = menuBar()->addMenu("&Playback");
-    play->addAction("Play / pause", &clock_, &AnimationClock::toggle, QKeySequence(Qt::Key_Space));
-    play->addAction("Step forward", &clock_, &AnimationClock::step_forward, QKeySequence(Qt::Key_Right));
-    play->addAction("Step back", &clock_, &AnimationClock::step_backward, QKeySequence(Qt::Key_Left));
+    play->addAction("Play / pause", &clock_, &AnimationClock::toggle, QKeySequence(Qt::Key_Space))
+        ->setObjectName("action_play_pause");
+    play->addAction("Step forward", &clock_, &AnimationClock::step_forward, QKeySequence(Qt::Key_Right))
+        ->setObjectName("action_step_forward");
+    play->addAction("Step back", &clock_, &AnimationClock::step_backward, QKeySequence(Qt::Key_Left))
+        ->setObjectName("action_step_back");
     play->addAction("Go to start", this, [this] { clock_.set_time(clock_.start()); }, QKeySequence(Qt::Key_Home));
     play->addAction("Go to end", this, [this] { clock_.set_time(clock_.end()); }, QKeySequence(Qt::Key_End));
     play->addAction("Toggle loop", this, [this] { loop_->toggle(); }, QKeySequence(Qt::Key_L));
@@ -392,7 +419,12 @@ void MainWindow::remember_recent(const QString& path)
 
 void MainWindow::update_recent_menu()
 {
-    recent_menu_->clear();
+    // Not clear(): that deletes the actions at once, and this runs from
+    // inside a recent entry's own triggered() when it reopens a file.
+    for (QAction* a : recent_menu_->actions()) {
+        recent_menu_->removeAction(a);
+        a->deleteLater();
+    }
     const QStringList recent = QSettings().value("recent").toStringList();
     for (const QString& path : recent)
         recent_menu_->addAction(path, this, [this, path] {
@@ -409,48 +441,88 @@ void MainWindow::save_scene_dialog()
     if (path.isEmpty()) return;
     if (!path.endsWith(".json", Qt::CaseInsensitive)) path += ".json";
     s.setValue("dirs/scene", QFileInfo(path).absolutePath());
+    const std::string problem = save_scene(path);
+    if (!problem.empty()) QMessageBox::warning(this, "Cannot save scene", QString::fromStdString(problem));
+}
+
+std::string MainWindow::save_scene(const QString& path)
+{
     SceneFile scene;
     scene.mesh = model_.mesh_source;
     scene.track = model_.track;
     scene.schemes = model_.schemes;
     scene.camera = strip_->camera_pose();
     const std::string problem = write_scene_file(path, scene);
-    if (!problem.empty()) {
-        QMessageBox::warning(this, "Cannot save scene", QString::fromStdString(problem));
-        return;
-    }
+    if (!problem.empty()) return problem;
     remember_recent(QFileInfo(path).absoluteFilePath());
     statusBar()->showMessage("Saved " + path, 4000);
+    return "";
 }
 
-void MainWindow::export_dialog(int kind)
+ExportSettings MainWindow::export_settings() const
 {
-    clock_.pause();
-    QSettings s;
-    const QString dir = s.value("dirs/export").toString();
-    QString path;
-    if (kind == kExportFrames)
-        path = QFileDialog::getExistingDirectory(this, "Export frames into folder", dir);
-    else if (kind == kExportVideo)
-        path = QFileDialog::getSaveFileName(this, "Export video", dir, "Ogg Theora (*.ogv)");
-    else
-        path = QFileDialog::getSaveFileName(this, "Export screenshot", dir, "PNG images (*.png)");
-    if (path.isEmpty()) return;
-    s.setValue("dirs/export", kind == kExportFrames ? path : QFileInfo(path).absolutePath());
     ExportSettings settings;
     const QSize size = vtk_widget_->size() * vtk_widget_->devicePixelRatioF();
     settings.width = std::max(64, size.width() & ~1);
     settings.height = std::max(64, size.height() & ~1);
     settings.trail_vertex = trail_vertex_;
     settings.camera = strip_->camera_pose();
+    return settings;
+}
+
+std::string MainWindow::export_screenshot_file(const QString& path)
+{
+    return export_screenshot(model_, export_settings(), clock_.time(), path);
+}
+
+std::string MainWindow::export_animation(ExportKind kind, const ExportOptions& options, std::size_t* frames_written)
+{
+    ExportSettings settings = export_settings();
+    settings.width = options.width;
+    settings.height = options.height;
+    const double duration = options.whole_track ? model_.duration() : options.duration;
+    return kind == ExportKind::Frames
+               ? export_frames(model_, settings, options.fps, duration, options.output, frames_written)
+               : export_video(model_, settings, options.fps, duration, options.output, frames_written);
+}
+
+void MainWindow::screenshot_dialog()
+{
+    clock_.pause();
+    QSettings s;
+    const QString path =
+        QFileDialog::getSaveFileName(this, "Export screenshot", s.value("dirs/export").toString(), "PNG images (*.png)");
+    if (path.isEmpty()) return;
+    s.setValue("dirs/export", QFileInfo(path).absolutePath());
     QApplication::setOverrideCursor(Qt::WaitCursor);
-    std::string problem;
-    if (kind == kExportScreenshot) problem = export_screenshot(model_, settings, clock_.time(), path);
-    else if (kind == kExportFrames) problem = export_frames(model_, settings, 30, model_.duration(), path);
-    else problem = export_video(model_, settings, 30, model_.duration(), path);
+    const std::string problem = export_screenshot_file(path);
     QApplication::restoreOverrideCursor();
     if (!problem.empty()) QMessageBox::warning(this, "Export failed", QString::fromStdString(problem));
     else statusBar()->showMessage("Exported " + path, 4000);
+}
+
+void MainWindow::export_dialog(ExportKind kind)
+{
+    clock_.pause();
+    QSettings s;
+    ExportOptions fallback;
+    const ExportSettings current = export_settings();
+    fallback.width = current.width;
+    fallback.height = current.height;
+    fallback.duration = model_.duration();
+    const QString dir = s.value("dirs/export", QDir::homePath()).toString();
+    fallback.output = QDir(dir).filePath(kind == ExportKind::Frames ? "quat-viewer-frames" : "quat-viewer.ogv");
+    ExportOptionsDialog dialog(kind, load_export_options(s, kind, fallback), model_.duration(), this);
+    if (dialog.exec() != QDialog::Accepted) return;
+    const ExportOptions& options = dialog.options();
+    save_export_options(s, kind, options);
+    s.setValue("dirs/export", kind == ExportKind::Frames ? options.output : QFileInfo(options.output).absolutePath());
+    QApplication::setOverrideCursor(Qt::WaitCursor);
+    std::size_t frames = 0;
+    const std::string problem = export_animation(kind, options, &frames);
+    QApplication::restoreOverrideCursor();
+    if (!problem.empty()) QMessageBox::warning(this, "Export failed", QString::fromStdString(problem));
+    else statusBar()->showMessage(QString("Exported %1 frames to %2").arg(frames).arg(options.output), 4000);
 }
 
 void MainWindow::run_verify()

@@ -57,6 +57,7 @@ Readouts::Readouts(QWidget* parent) : QWidget(parent)
     auto* layout = new QVBoxLayout(this);
     auto* form = new QFormLayout;
     convention_ = new QComboBox;
+    convention_->setObjectName("readout_convention");
     for (int c = 0; c < LQ_EULER_COUNT; ++c) convention_->addItem(lq_euler_name(static_cast<lq_euler>(c)));
     convention_->setCurrentIndex(LQ_EULER_INTRINSIC_XYZ);
     convention_->setToolTip("Convention of the Euler-angle readouts (lower case extrinsic, upper case intrinsic)");
@@ -84,9 +85,11 @@ void Readouts::set_schemes(const std::vector<lqapp::SchemeSpec>& schemes)
         auto* bl = new QVBoxLayout(box);
         auto* combo = new QComboBox;
         for (const auto& s : all) combo->addItem(QString::fromStdString(lqapp::scheme_label(s)));
+        combo->setObjectName(QString("scheme_view_%1").arg(v));
         combo->setCurrentIndex(scheme_index(schemes[v]));
         combo->setToolTip("Interpolation scheme of this view");
         auto* text = new QLabel;
+        text->setObjectName(QString("readout_view_%1").arg(v));
         text->setFont(mono);
         text->setTextInteractionFlags(Qt::TextSelectableByMouse);
         bl->addWidget(combo);

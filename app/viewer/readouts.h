@@ -1,6 +1,8 @@
 // The per-view panel: a combo box choosing the view's scheme and live text
 // readouts of its current orientation as a quaternion, Euler angles (in a
 // convention chosen once for all views), axis–angle and rotation matrix.
+// Object names (for tests and style sheets): readout_convention, and per
+// view v: scheme_view_<v> (the combo box), readout_view_<v> (the text).
 #pragma once
 
 #include "common/keyframes.h"

@@ -1,6 +1,7 @@
 # The viewer tier: quat-viewer's scene file and model (QtCore only, no
 # display), its pure helpers (no window), its command line (the binary run
-# without a display) and its rendering (the binary run under X).
+# without a display), its rendering (the binary run under X) and its
+# window driven in-process (Qt Test, under X).
 # Skipped when the viewer is not built.
 if(TARGET quat-viewer)
     # Qt's imported targets are local to the directory that found them.
@@ -13,7 +14,7 @@ if(TARGET quat-viewer)
     lq_add_gtest(viewer_test_scene_model LABEL viewer SOURCES test_scene_model.cpp test_command_line.cpp)
     target_link_libraries(viewer_test_scene_model PRIVATE quat_viewer_scene)
 
-    lq_add_gtest(viewer_test_helpers LABEL viewer SOURCES test_helpers.cpp)
+    lq_add_gtest(viewer_test_helpers LABEL viewer SOURCES test_helpers.cpp test_export_options.cpp)
     target_link_libraries(viewer_test_helpers PRIVATE quat_viewer_core)
 
     # The binary, run without a display: argument errors, missing files and
@@ -45,4 +46,38 @@ if(TARGET quat-viewer)
     add_test(NAME viewer_test_render
              COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_with_display.sh $<TARGET_FILE:viewer_test_render> --gtest_brief=1)
     set_tests_properties(viewer_test_render PROPERTIES LABELS viewer SKIP_RETURN_CODE 77 TIMEOUT 120)
+
+    # The window driven in-process with Qt Test: playback, scrubbing,
+    # schemes, key editing, bad files, drag and drop, scene files, recent
+    # files, docks and the export dialog. Needs X, like viewer_test_render.
+    find_package(Qt5 COMPONENTS Test REQUIRED)
+    add_executable(viewer_test_gui test_gui.cpp)
+    target_link_libraries(viewer_test_gui PRIVATE quat_viewer_core Qt5::Test)
+    set_target_properties(viewer_test_gui PROPERTIES AUTOMOC ON CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+    if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+        target_compile_options(viewer_test_gui PRIVATE -Wall -Wextra $<$<BOOL:${LIBQUAT_WERROR}>:-Werror>)
+    endif()
+    add_test(NAME viewer_test_gui
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_with_display.sh $<TARGET_FILE:viewer_test_gui>)
+    set_tests_properties(viewer_test_gui PROPERTIES LABELS viewer SKIP_RETURN_CODE 77 TIMEOUT 120)
+    if(LIBQUAT_SANITIZE)
+        # The X tests sanitized (the GUI in one process here, the binary's
+        # renders and exports in viewer_test_render): ASan and UBSan check
+        # everything, with two exceptions for code outside ours.
+        # - strndup: strict_string_checks (the CI sets it) makes ASan check
+        #   strlen(s) + 1 bytes of strndup's argument, which need not be
+        #   NUL-terminated; libxkbcommon-x11 strndup()s X atom names straight
+        #   out of xcb replies when QApplication connects, a correct call then
+        #   reported as a heap overflow. intercept_strndup=0 drops the check
+        #   of strndup alone; every other string check stays strict.
+        # - leaks: every process that opens a GL context (this one, and
+        #   quat-viewer's headless exports) ends with the same two 56-byte
+        #   blocks reported, allocated by a library that is unloaded before
+        #   LSan reports ("<unknown module>"), so no suppression by library
+        #   name (tests/support/lsan.supp) can match them. Leak checking is
+        #   off for these two tests only; the viewer's code is leak-checked
+        #   by viewer_test_helpers and the other display-free viewer tests.
+        set_tests_properties(viewer_test_gui viewer_test_render PROPERTIES
+            ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::intercept_strndup=0:detect_leaks=0")
+    endif()
 endif()
