@@ -5,7 +5,8 @@
  *
  * The samples go in chunks: for each sample the segment and its local
  * parameter u come from the scalar kernel's own search (track_common.inc,
- * so segment and u are those of the scalar path bit for bit), the
+ * so segment and u are those of the scalar path bit for bit; the previous
+ * sample's segment is tried first), the
  * segment's keys are copied into packed chunk arrays, and the chunk is
  * interpolated by the block kernels: k_nlerp (bit-identical to the core),
  * k_slerp, or for squad Shoemake's three slerps
@@ -28,7 +29,7 @@ static void LOCAL(k_sample_track)(const R *kt, const R *keys, size_t nk, lq_trac
     R qa[4 * LQ_TRACK_CHUNK], qb[4 * LQ_TRACK_CHUNK], u[LQ_TRACK_CHUNK];
     R ca[4 * LQ_TRACK_CHUNK], cb[4 * LQ_TRACK_CHUNK], pa[4 * LQ_TRACK_CHUNK], pb[4 * LQ_TRACK_CHUNK];
     R w[LQ_TRACK_CHUNK];
-    size_t ctrl_k = (size_t)-1, i = 0;
+    size_t ctrl_k = (size_t)-1, i = 0, hint = 0;
     Q ctrl_a = QF(identity)(), ctrl_b = QF(identity)();
     if (nk == 1) {
         KS(sample_track)(kt, keys, nk, method, times, o, os, n);
@@ -40,9 +41,11 @@ static void LOCAL(k_sample_track)(const R *kt, const R *keys, size_t nk, lq_trac
         for (j = 0; j < m; ++j) {
             const R t = times[i + j];
             /* A NaN time samples the first key here and is overwritten below. */
-            const size_t k = t != t ? 0 : LOCAL(track_segment)(kt, nk, t, &u[j]);
+            size_t k = 0;
             if (t != t)
                 u[j] = RC(0.0);
+            else
+                k = hint = LOCAL(track_segment_hint)(kt, nk, t, &u[j], hint);
             LOCAL(st_q)(qa + 4 * j, LOCAL(ld_q)(keys + 4 * k));
             LOCAL(st_q)(qb + 4 * j, LOCAL(ld_q)(keys + 4 * (k + 1)));
             if (method == LQ_TRACK_SQUAD) {

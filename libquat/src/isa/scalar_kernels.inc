@@ -127,7 +127,7 @@ void KS(sample_track)(const R *kt, const R *keys, size_t nk, lq_track_interp met
     /* Squad's control points of the segment last used: samples usually
      * come in time order, so each pair is computed once per segment run
      * instead of per sample. */
-    size_t ctrl_k = (size_t)-1;
+    size_t ctrl_k = (size_t)-1, hint = 0;
     Q ctrl_a = QF(identity)(), ctrl_b = QF(identity)();
     for (i = 0; i < n; ++i) {
         R t = times[i];
@@ -139,7 +139,7 @@ void KS(sample_track)(const R *kt, const R *keys, size_t nk, lq_track_interp met
             r = QF(normalize)(LOCAL(ld_q)(keys));
         } else {
             R u;
-            size_t k = LOCAL(track_segment)(kt, nk, t, &u);
+            size_t k = hint = LOCAL(track_segment_hint)(kt, nk, t, &u, hint);
             Q a = LOCAL(ld_q)(keys + 4 * k);
             Q b = LOCAL(ld_q)(keys + 4 * (k + 1));
             if (method == LQ_TRACK_NLERP) {

@@ -45,4 +45,17 @@ static size_t LOCAL(track_segment)(const R *kt, size_t nk, R t, R *u)
     *u = (t - kt[lo]) / (kt[lo + 1] - kt[lo]);
     return lo;
 }
+
+/* track_segment with a hint: samples usually come in time order, so the
+ * segment of the previous sample is tried first (same segment and u as
+ * track_segment: for strictly increasing key times the segment holding t
+ * is unique, and u is computed from it the same way). */
+static size_t LOCAL(track_segment_hint)(const R *kt, size_t nk, R t, R *u, size_t hint)
+{
+    if (hint + 1 < nk && t > kt[0] && t < kt[nk - 1] && kt[hint] <= t && t < kt[hint + 1]) {
+        *u = (t - kt[hint]) / (kt[hint + 1] - kt[hint]);
+        return hint;
+    }
+    return LOCAL(track_segment)(kt, nk, t, u);
+}
 #endif /* LQ_TRACK_COMMON_INC_BODY_ */
