@@ -51,6 +51,18 @@ using lqapp::test::TempDir;
 
 namespace {
 
+// This process's address-space size (VmSize), in KiB; 0 if unknown.
+unsigned long long vm_size_kib()
+{
+    std::ifstream status("/proc/self/status");
+    std::string line;
+    unsigned long long kib = 0;
+    while (std::getline(status, line))
+        if (line.rfind("VmSize:", 0) == 0)
+            kib = std::strtoull(line.c_str() + 7, nullptr, 10);
+    return kib;
+}
+
 bool under_valgrind()
 {
 #ifdef LQ_HAVE_VALGRIND_H
@@ -153,12 +165,7 @@ TEST(MeshMemory, AvailableMemoryIsPlausible)
         const pid_t child = fork();
         ASSERT_GE(child, 0);
         if (child == 0) {
-            std::ifstream status("/proc/self/status");
-            std::string line;
-            unsigned long long vm_kib = 0;
-            while (std::getline(status, line))
-                if (line.rfind("VmSize:", 0) == 0)
-                    vm_kib = std::strtoull(line.c_str() + 7, nullptr, 10);
+            const unsigned long long vm_kib = vm_size_kib();
             struct rlimit rl;
             rl.rlim_cur = rl.rlim_max = vm_kib * 1024 + (std::size_t(64) << 20);
             if (setrlimit(RLIMIT_AS, &rl) != 0)
@@ -252,12 +259,7 @@ int load_in_limited_child(const std::string& path, const LoadOptions& options, s
     std::fflush(stderr);
     const pid_t child = fork();
     if (child == 0) {
-        std::ifstream status("/proc/self/status");
-        std::string line;
-        unsigned long long vm_kib = 0;
-        while (std::getline(status, line))
-            if (line.rfind("VmSize:", 0) == 0)
-                vm_kib = std::strtoull(line.c_str() + 7, nullptr, 10);
+        const unsigned long long vm_kib = vm_size_kib();
         struct rlimit rl;
         rl.rlim_cur = rl.rlim_max = vm_kib * 1024 + headroom;
         if (vm_kib == 0 || setrlimit(RLIMIT_AS, &rl) != 0)
