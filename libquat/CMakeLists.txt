@@ -107,7 +107,11 @@ if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
         # results do not depend on the compiler's contraction choices.
         -ffp-contract=off
         # errno from libm is never read; without this sqrt() cannot inline.
-        -fno-math-errno)
+        -fno-math-errno
+        # Calls between the library's own exported functions bind locally
+        # (no PLT, so they inline): lq_quatf_rotate calling lq_quatf_vec
+        # through the PLT cost 28 ns instead of 3.
+        -fno-semantic-interposition)
     if(LIBQUAT_WERROR)
         target_compile_options(libquat_objects PRIVATE -Werror)
     endif()

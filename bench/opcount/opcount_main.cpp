@@ -301,7 +301,8 @@ int main()
         }
         std::printf("  Rotating directly (lq_quatd_rotate, %lld operations per vector) BEATS converting first\n"
                     "  for n <= %lld vectors against libquat's conversion and n <= %lld against the paper's\n"
-                    "  (12 + 6n, 12 + 9n); for more vectors, converting once needs fewer operations.\n\n",
+                    "  (12 + 6n, 12 + 9n); for more vectors, converting once needs fewer operations, and\n"
+                    "  rotating an array by one q (lq_batch?_rotate) converts once.\n\n",
                     d, last, last_paper);
     }
     std::printf("Composing two rotations\n");

@@ -40,6 +40,9 @@ struct Api;
         static quat normalize(quat q) { return lq_quat##S##_normalize(q); }                    \
         static quat mul(quat a, quat b) { return lq_quat##S##_mul(a, b); }                     \
         static vec3 rotate(quat q, vec3 v) { return lq_quat##S##_rotate(q, v); }               \
+        static vec3 rotate_by_matrix(quat q, vec3 v) {                                         \
+            return lq_mat3##S##_mul_vec3(lq_quat##S##_to_mat3(q), v);                          \
+        }                                                                                      \
     };
 
 LQFUZZ_API(float, f, lq_quatf, lq_vec3f, lq_mat3f)

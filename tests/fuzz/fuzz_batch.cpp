@@ -147,7 +147,7 @@ void run(Input& in) {
             st = B::rotate(q, v.data(), stride(3), out.data(), stride(3), n);
             for (size_t i = 0; i < n && st == LQ_OK; ++i) {
                 const T* p = at(v, 3, i);
-                const auto r = A::rotate(q, {p[0], p[1], p[2]});
+                const auto r = A::rotate_by_matrix(q, {p[0], p[1], p[2]});
                 const T want[3] = {r.x, r.y, r.z};
                 expect_close(out_at(3, i), want, 3, names[op], i);
             }

@@ -163,6 +163,9 @@ template <class V, class T> void stv(T *p, V v) { p[0] = v.x, p[1] = v.y, p[2] =
 
 inline lq_vec3f core_rotate(lq_quatf q, lq_vec3f v) { return lq_quatf_rotate(q, v); }
 inline lq_vec3d core_rotate(lq_quatd q, lq_vec3d v) { return lq_quatd_rotate(q, v); }
+// What rotating many vectors by one q computes (batch.h): the matrix path.
+inline lq_vec3f core_rotate_by_matrix(lq_quatf q, lq_vec3f v) { return lq_mat3f_mul_vec3(lq_quatf_to_mat3(q), v); }
+inline lq_vec3d core_rotate_by_matrix(lq_quatd q, lq_vec3d v) { return lq_mat3d_mul_vec3(lq_quatd_to_mat3(q), v); }
 inline lq_quatf core_mul(lq_quatf a, lq_quatf b) { return lq_quatf_mul(a, b); }
 inline lq_quatd core_mul(lq_quatd a, lq_quatd b) { return lq_quatd_mul(a, b); }
 inline lq_quatf core_conj(lq_quatf q) { return lq_quatf_conj(q); }

@@ -108,7 +108,7 @@ TEST(BatchArgs, InPlaceAndInterleavedAreAccepted)
     const lq_quatf z90 = lq_quatf_from_axis_angle(lq_vec3f{0, 0, 1}, static_cast<float>(M_PI / 2));
     ASSERT_EQ(lq_batchf_rotate(z90, vtx, 6, vtx + 3, 6, 5), LQ_OK);
     for (int i = 0; i < 5; ++i) {
-        lq_vec3f r = lq_quatf_rotate(z90, lq_vec3f{vtx[6 * i], vtx[6 * i + 1], vtx[6 * i + 2]});
+        lq_vec3f r = lq_mat3f_mul_vec3(lq_quatf_to_mat3(z90), lq_vec3f{vtx[6 * i], vtx[6 * i + 1], vtx[6 * i + 2]});
         EXPECT_EQ(vtx[6 * i + 3], r.x);
         EXPECT_EQ(vtx[6 * i + 4], r.y);
         EXPECT_EQ(vtx[6 * i + 5], r.z);

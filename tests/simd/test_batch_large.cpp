@@ -43,7 +43,7 @@ template <class T> void check_rotate_streaming()
     const Q q{T(r.w), T(r.x), T(r.y), T(r.z)};
     std::vector<T> expect(3 * n);
     for (std::size_t i = 0; i < n; ++i)
-        lq::simd::stv(expect.data() + 3 * i, lq::simd::core_rotate(q, lq::simd::ldv(v.data() + 3 * i)));
+        lq::simd::stv(expect.data() + 3 * i, lq::simd::core_rotate_by_matrix(q, lq::simd::ldv(v.data() + 3 * i)));
     lq::simd::for_each_isa([&](lq_isa) {
         for (std::size_t mis = 0; mis < 3; ++mis) {
             lq::simd::Buffer<T> out(3 * n + 1, mis, lq::simd::sentinel<T>());

@@ -83,7 +83,7 @@ template <class T> void check_soa_ops()
                             V3 a = {v(0)[i], v(1)[i], v(2)[i]};
                             Q p = {qa(0)[i], qa(1)[i], qa(2)[i], qa(3)[i]};
                             Q b = {qb(0)[i], qb(1)[i], qb(2)[i], qb(3)[i]};
-                            want_r[i] = lq::simd::core_rotate(q1, a);
+                            want_r[i] = lq::simd::core_rotate_by_matrix(q1, a);
                             want_re[i] = lq::simd::core_rotate(p, a);
                             want_m[i] = lq::simd::core_mul(p, b);
                         }

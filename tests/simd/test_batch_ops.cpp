@@ -195,7 +195,7 @@ template <class T> AosOp<T> rotate_op(const std::string &name, typename lq::simd
     op.batch = [q](const T *const *in, const std::size_t *st, const T *, T *o, std::size_t os, std::size_t n) {
         return Api<T>::rotate(q, in[0], st[0], o, os, n);
     };
-    op.scalar = [q](const T *const *in, T, T *o) { stv(o, lq::simd::core_rotate(q, ldv(in[0]))); };
+    op.scalar = [q](const T *const *in, T, T *o) { stv(o, lq::simd::core_rotate_by_matrix(q, ldv(in[0]))); };
     return op;
 }
 
@@ -410,6 +410,82 @@ template <class T> void run_conversion_ops()
         op.tol_relative = true;
         run_op(op);
     }
+}
+
+// Rotating by one q is the matrix path (batch.h); the rest of this file
+// checks it bit for bit against lq_mat3?_mul_vec3(lq_quat?_to_mat3(q), v).
+// Here its meaning: for unit q it is the rotation of v within 8 u of |v|
+// (against a long double evaluation of q v q̄ for q/|q|; lq_quat?_rotate's
+// own error is printed beside it), q and −q agree bit for bit, a non-unit q rotates by
+// q/|q|, a zero q copies the vectors, a non-finite q gives NaN.
+template <class Q, class T> void exact_rotation(Q q, const T *v, long double out[3])
+{
+    const long double n = std::sqrt((long double)q.w * q.w + (long double)q.x * q.x + (long double)q.y * q.y +
+                                    (long double)q.z * q.z);
+    const long double w = q.w / n, x = q.x / n, y = q.y / n, z = q.z / n;
+    const long double m[3][3] = {{1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)},
+                                 {2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)},
+                                 {2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)}};
+    for (int r = 0; r < 3; ++r)
+        out[r] = m[r][0] * v[0] + m[r][1] * v[1] + m[r][2] * v[2];
+}
+
+template <class T> void check_rotate_is_the_rotation()
+{
+    using Q = typename lq::simd::Types<T>::Q;
+    constexpr std::size_t n = 2000;
+    const double u = std::numeric_limits<T>::epsilon() / 2;
+    std::mt19937_64 g = lq::test::rng(99);
+    std::vector<T> v(3 * n);
+    for (auto &x : v)
+        x = static_cast<T>(lq::test::uniform(g, -10.0, 10.0));
+    lq::simd::for_each_isa([&](lq_isa isa) {
+        double worst = 0, worst_3q = 0, worst_core = 0;
+        std::mt19937_64 gq = lq::test::rng(5);
+        for (int k = 0; k < 50; ++k) {
+            const lq_quatd r = lq::test::random_unit_quatd(gq);
+            const Q q{T(r.w), T(r.x), T(r.y), T(r.z)}, mq{-q.w, -q.x, -q.y, -q.z};
+            const Q scaled{T(3) * q.w, T(3) * q.x, T(3) * q.y, T(3) * q.z};
+            std::vector<T> o(3 * n), om(3 * n), os(3 * n);
+            ASSERT_EQ(Api<T>::rotate(q, v.data(), 0, o.data(), 0, n), LQ_OK);
+            ASSERT_EQ(Api<T>::rotate(mq, v.data(), 0, om.data(), 0, n), LQ_OK);
+            ASSERT_EQ(Api<T>::rotate(scaled, v.data(), 0, os.data(), 0, n), LQ_OK);
+            for (std::size_t i = 0; i < n; ++i) {
+                long double want[3];
+                exact_rotation(q, v.data() + 3 * i, want);
+                const double len = std::sqrt(double(v[3 * i]) * v[3 * i] + double(v[3 * i + 1]) * v[3 * i + 1] +
+                                             double(v[3 * i + 2]) * v[3 * i + 2]);
+                for (int c = 0; c < 3; ++c) {
+                    ASSERT_EQ(o[3 * i + c], om[3 * i + c]) << lq_isa_name(isa) << ": q and -q differ";
+                    worst = std::max(worst, double(std::fabs(o[3 * i + c] - want[c])) / (len * u));
+                    worst_3q = std::max(worst_3q, double(std::fabs(os[3 * i + c] - want[c])) / (len * u));
+                }
+                const auto core = lq::simd::core_rotate(q, ldv(v.data() + 3 * i));
+                const T cr[3] = {core.x, core.y, core.z};
+                for (int c = 0; c < 3; ++c) {
+                    worst_core = std::max(worst_core, double(std::fabs(cr[c] - want[c])) / (len * u));
+                }
+            }
+        }
+        EXPECT_LE(worst, 8.0) << lq_isa_name(isa);
+        EXPECT_LE(worst_3q, 8.0) << lq_isa_name(isa) << ": 3q rotates as q";
+        std::printf("  %s: worst %.2f u of |v| (unit q), %.2f u (3q); lq_quat?_rotate %.2f u\n", lq_isa_name(isa),
+                    worst, worst_3q, worst_core);
+
+        std::vector<T> o(3 * n);
+        ASSERT_EQ(Api<T>::rotate(Q{0, 0, 0, 0}, v.data(), 0, o.data(), 0, n), LQ_OK);
+        EXPECT_EQ(o, v) << "a zero q is the identity";
+        const T nan = std::numeric_limits<T>::quiet_NaN();
+        ASSERT_EQ(Api<T>::rotate(Q{T(1), nan, 0, 0}, v.data(), 0, o.data(), 0, n), LQ_OK);
+        for (const T x : o)
+            ASSERT_TRUE(std::isnan(x)) << "a NaN q gives NaN vectors";
+    });
+}
+
+TEST(BatchOps, RotateByOneQuaternionIsTheRotation)
+{
+    check_rotate_is_the_rotation<float>();
+    check_rotate_is_the_rotation<double>();
 }
 
 TEST(BatchOps, RotateFloat) { run_rotate_ops<float>(); }

@@ -86,9 +86,17 @@ typedef enum lq_track_interp {
 
 /* ---- rotating vectors ---------------------------------------------------- */
 
-/* out[i] = lq_quat?_rotate(q, v[i]): n vectors by one unit quaternion (a
- * non-unit q is not normalised, as in the scalar function; normalise it
- * once first). SIMD. */
+/* n vectors by one quaternion, by the matrix path: out[i] =
+ * lq_mat3?_mul_vec3(lq_quat?_to_mat3(q), v[i]), bit for bit. The matrix is
+ * made once per call; each vector then costs 9 multiplications and 6
+ * additions instead of lq_quat?_rotate's 15 and 15 (Miller 2006, the
+ * operation counts of rotating many vectors). For unit q the result is
+ * the rotation of v[i] within 8 u of |v| (measured 6.1 u in float and
+ * 5.1 u in double, where lq_quat?_rotate measures 6.4 u and 10.6 u; tests/
+ * simd). As lq_quat?_to_mat3 scales by 2/|q|², a non-unit q
+ * rotates by q/|q| (unlike lq_quat?_rotate), q and −q give the same
+ * result bit for bit, a zero q copies the vectors (identity) and a
+ * non-finite q gives NaN vectors. SIMD. */
 LQ_API lq_status lq_batchf_rotate(lq_quatf q, const float *v, size_t v_stride, float *out, size_t out_stride,
                                   size_t n);
 LQ_API lq_status lq_batchd_rotate(lq_quatd q, const double *v, size_t v_stride, double *out,
@@ -100,7 +108,7 @@ LQ_API lq_status lq_batchf_rotate_each(const float *q, size_t q_stride, const fl
 LQ_API lq_status lq_batchd_rotate_each(const double *q, size_t q_stride, const double *v, size_t v_stride,
                                        double *out, size_t out_stride, size_t n);
 
-/* SoA forms of the two above. SIMD. */
+/* SoA forms of the two above (rotate_soa by the matrix path too). SIMD. */
 LQ_API lq_status lq_batchf_rotate_soa(lq_quatf q, lq_vec3f_csoa v, lq_vec3f_soa out, size_t n);
 LQ_API lq_status lq_batchd_rotate_soa(lq_quatd q, lq_vec3d_csoa v, lq_vec3d_soa out, size_t n);
 LQ_API lq_status lq_batchf_rotate_each_soa(lq_quatf_csoa q, lq_vec3f_csoa v, lq_vec3f_soa out, size_t n);

@@ -8,11 +8,12 @@
  * of VW elements is loaded with the shim's shuffle transposes (ld3 for
  * packed vectors, ld4 for quaternions at any stride), or component by
  * component with its gather for other strides and plain loads for SoA,
- * computed lane-wise and stored back the same way; the n % VW tail goes
- * through the scalar core. Rotating a large packed array into a separate
+ * computed lane-wise and stored back the same way; the n % VW tail runs
+ * as one more block on padded copies (k_tail_in). Rotating a large packed array into a separate
  * one streams its stores past the cache (LQ_NT_MIN_BYTES).
  *
- * Results are bit-identical to the scalar core, except those of the
+ * Results are bit-identical to the scalar core (rotating by one q: to
+ * its lq_mat3?_mul_vec3(lq_quat?_to_mat3(q), v), batch.h), except those of the
  * kernels in the #ifndef LQ_KERNELS_EXACT_ONLY section (slerp, from_euler,
  * double angular_distance, and in kernels_track.inc and
  * kernels_to_euler.inc sample_track and to_euler: polynomials for libm,
@@ -73,7 +74,36 @@ static inline void LOCAL(k_st3)(R *p, size_t s, V x, V y, V z)
     }
 }
 
-/* ---- rotate: t = 2 (u × v), v' = v + w t + u × t (lq_quat?_rotate) ---- */
+/* ---- the tail: the last n % VW elements as one more block --------------
+ * They are copied to packed stack buffers whose unused lanes repeat the
+ * last element, so those lanes take its branch (they cannot send the
+ * block to the scalar core, nor add a status), the block kernel runs on
+ * the buffers, and the real elements are copied back. One block costs a
+ * few ns; the scalar core per element costs 5–25 ns, slerp's libm path
+ * over 100 ns. All reads happen before the writes: exact in-place calls
+ * stay safe. Never reached one lane wide (n % 1 == 0). */
+
+/* r < VW elements of cnt numbers, s apart, into buf (packed, VW elements). */
+static inline void LOCAL(k_tail_in)(R *buf, const R *p, size_t s, size_t cnt, size_t r)
+{
+    size_t j, c;
+    for (j = 0; j < (size_t)VW; ++j) {
+        const R *e = p + (j < r ? j : r - 1) * s;
+        for (c = 0; c < cnt; ++c)
+            buf[j * cnt + c] = e[c];
+    }
+}
+
+/* The first r elements of buf (packed) to p (cnt numbers, s apart). */
+static inline void LOCAL(k_tail_out)(R *p, size_t s, size_t cnt, const R *buf, size_t r)
+{
+    size_t j, c;
+    for (j = 0; j < r; ++j)
+        for (c = 0; c < cnt; ++c)
+            p[j * s + c] = buf[j * cnt + c];
+}
+
+/* ---- rotate_each: t = 2 (u × v), v' = v + w t + u × t (lq_quat?_rotate) */
 
 static inline void LOCAL(k_rot)(V qw, V ux, V uy, V uz, V x, V y, V z, V *rx, V *ry, V *rz)
 {
@@ -92,23 +122,43 @@ static inline void LOCAL(k_rot)(V qw, V ux, V uy, V uz, V x, V y, V z, V *rx, V 
     *rz = KADD(KADD(z, KMUL(qw, tz)), cz);
 }
 
-/* One vector by q, through the scalar core (tails, prologues). */
-static inline void LOCAL(k_rot1)(Q q, const R *v, R *o)
+/* ---- rotate by one q: the matrix path ----------------------------------
+ * lq_mat3?_mul_vec3(lq_quat?_to_mat3(q), v): the matrix is made once per
+ * call and each vector costs 9 multiplications and 6 additions, half the
+ * per-vector formula's 30 (Miller 2006, the operation counts of rotating
+ * many vectors; bench/opcount counts both). m[r] x + m[r] y + m[r] z,
+ * left to right, as the core's sum. */
+typedef struct LOCAL(k_m3) { V m[3][3]; } LOCAL(k_m3);
+
+static inline LOCAL(k_m3) LOCAL(k_m3_set)(const M3 *m)
 {
-    LOCAL(st_v3)(o, QF(rotate)(q, LOCAL(ld_v3)(v)));
+    LOCAL(k_m3) r;
+    int a, b;
+    for (a = 0; a < 3; ++a)
+        for (b = 0; b < 3; ++b)
+            r.m[a][b] = VOP(set1)(m->m[a][b]);
+    return r;
+}
+
+static inline void LOCAL(k_m3v)(const LOCAL(k_m3) *m, V x, V y, V z, V *rx, V *ry, V *rz)
+{
+    *rx = KADD(KADD(KMUL(m->m[0][0], x), KMUL(m->m[0][1], y)), KMUL(m->m[0][2], z));
+    *ry = KADD(KADD(KMUL(m->m[1][0], x), KMUL(m->m[1][1], y)), KMUL(m->m[1][2], z));
+    *rz = KADD(KADD(KMUL(m->m[2][0], x), KMUL(m->m[2][1], y)), KMUL(m->m[2][2], z));
 }
 
 static void LOCAL(k_rotate)(Q q, const R *v, size_t vs, R *o, size_t os, size_t n)
 {
     size_t i = 0;
-    const V qw = VOP(set1)(q.w), ux = VOP(set1)(q.x), uy = VOP(set1)(q.y), uz = VOP(set1)(q.z);
+    const M3 mat = QF(to_mat3)(q);
+    const LOCAL(k_m3) m = LOCAL(k_m3_set)(&mat);
     int stream = vs == 3 && os == 3 && o != v && n >= LQ_NT_MIN_BYTES / (3 * sizeof(R));
     if (stream) {
         /* Streaming stores need an aligned block start; packed records
          * reach every multiple of the number size within VNT_ALIGN / size
          * elements. */
         while (i < VNT_ALIGN / sizeof(R) && (uintptr_t)(o + 3 * i) % VNT_ALIGN != 0) {
-            LOCAL(k_rot1)(q, v + 3 * i, o + 3 * i);
+            LOCAL(st_v3)(o + 3 * i, M3F(mul_vec3)(mat, LOCAL(ld_v3)(v + 3 * i)));
             ++i;
         }
         stream = (uintptr_t)(o + 3 * i) % VNT_ALIGN == 0;
@@ -117,7 +167,7 @@ static void LOCAL(k_rotate)(Q q, const R *v, size_t vs, R *o, size_t os, size_t 
         for (; i + VW <= n; i += VW) {
             V x, y, z, rx, ry, rz;
             VOP(ld3)(v + 3 * i, &x, &y, &z);
-            LOCAL(k_rot)(qw, ux, uy, uz, x, y, z, &rx, &ry, &rz);
+            LOCAL(k_m3v)(&m, x, y, z, &rx, &ry, &rz);
             VOP(st3_nt)(o + 3 * i, rx, ry, rz);
         }
         VOP(fence)();
@@ -125,33 +175,42 @@ static void LOCAL(k_rotate)(Q q, const R *v, size_t vs, R *o, size_t os, size_t 
     for (; i + VW <= n; i += VW) {
         V x, y, z, rx, ry, rz;
         LOCAL(k_ld3)(v + i * vs, vs, &x, &y, &z);
-        LOCAL(k_rot)(qw, ux, uy, uz, x, y, z, &rx, &ry, &rz);
+        LOCAL(k_m3v)(&m, x, y, z, &rx, &ry, &rz);
         LOCAL(k_st3)(o + i * os, os, rx, ry, rz);
     }
-    for (; i < n; ++i)
-        LOCAL(k_rot1)(q, v + i * vs, o + i * os);
+    if (i < n) {
+        R vb[3 * VW], ob[3 * VW];
+        LOCAL(k_tail_in)(vb, v + i * vs, vs, 3, n - i);
+        LOCAL(k_rotate)(q, vb, 3, ob, 3, VW);
+        LOCAL(k_tail_out)(o + i * os, os, 3, ob, n - i);
+    }
 }
 
 static void LOCAL(k_rotate_soa)(Q q, CS3 v, S3 o, size_t n)
 {
     size_t i = 0;
-    const V qw = VOP(set1)(q.w), ux = VOP(set1)(q.x), uy = VOP(set1)(q.y), uz = VOP(set1)(q.z);
+    const M3 mat = QF(to_mat3)(q);
+    const LOCAL(k_m3) m = LOCAL(k_m3_set)(&mat);
     for (; i + VW <= n; i += VW) {
         V rx, ry, rz;
-        LOCAL(k_rot)(qw, ux, uy, uz, VOP(loadu)(v.x + i), VOP(loadu)(v.y + i), VOP(loadu)(v.z + i), &rx, &ry, &rz);
+        LOCAL(k_m3v)(&m, VOP(loadu)(v.x + i), VOP(loadu)(v.y + i), VOP(loadu)(v.z + i), &rx, &ry, &rz);
         VOP(storeu)(o.x + i, rx);
         VOP(storeu)(o.y + i, ry);
         VOP(storeu)(o.z + i, rz);
     }
-    for (; i < n; ++i) {
-        V3 a, r;
-        a.x = v.x[i];
-        a.y = v.y[i];
-        a.z = v.z[i];
-        r = QF(rotate)(q, a);
-        o.x[i] = r.x;
-        o.y[i] = r.y;
-        o.z[i] = r.z;
+    if (i < n) {
+        R b[6][VW];
+        CS3 tv;
+        S3 to;
+        LOCAL(k_tail_in)(b[0], v.x + i, 1, 1, n - i);
+        LOCAL(k_tail_in)(b[1], v.y + i, 1, 1, n - i);
+        LOCAL(k_tail_in)(b[2], v.z + i, 1, 1, n - i);
+        tv.x = b[0], tv.y = b[1], tv.z = b[2];
+        to.x = b[3], to.y = b[4], to.z = b[5];
+        LOCAL(k_rotate_soa)(q, tv, to, VW);
+        LOCAL(k_tail_out)(o.x + i, 1, 1, b[3], n - i);
+        LOCAL(k_tail_out)(o.y + i, 1, 1, b[4], n - i);
+        LOCAL(k_tail_out)(o.z + i, 1, 1, b[5], n - i);
     }
 }
 
@@ -165,8 +224,13 @@ static void LOCAL(k_rotate_each)(const R *q, size_t qs, const R *v, size_t vs, R
         LOCAL(k_rot)(w, ux, uy, uz, x, y, z, &rx, &ry, &rz);
         LOCAL(k_st3)(o + i * os, os, rx, ry, rz);
     }
-    for (; i < n; ++i)
-        LOCAL(st_v3)(o + i * os, QF(rotate)(LOCAL(ld_q)(q + i * qs), LOCAL(ld_v3)(v + i * vs)));
+    if (i < n) {
+        R qb[4 * VW], vb[3 * VW], ob[3 * VW];
+        LOCAL(k_tail_in)(qb, q + i * qs, qs, 4, n - i);
+        LOCAL(k_tail_in)(vb, v + i * vs, vs, 3, n - i);
+        LOCAL(k_rotate_each)(qb, 4, vb, 3, ob, 3, VW);
+        LOCAL(k_tail_out)(o + i * os, os, 3, ob, n - i);
+    }
 }
 
 static void LOCAL(k_rotate_each_soa)(CS4 q, CS3 v, S3 o, size_t n)
@@ -180,16 +244,23 @@ static void LOCAL(k_rotate_each_soa)(CS4 q, CS3 v, S3 o, size_t n)
         VOP(storeu)(o.y + i, ry);
         VOP(storeu)(o.z + i, rz);
     }
-    for (; i < n; ++i) {
-        Q p = QF(make)(q.w[i], q.x[i], q.y[i], q.z[i]);
-        V3 a, r;
-        a.x = v.x[i];
-        a.y = v.y[i];
-        a.z = v.z[i];
-        r = QF(rotate)(p, a);
-        o.x[i] = r.x;
-        o.y[i] = r.y;
-        o.z[i] = r.z;
+    if (i < n) {
+        R b[10][VW];
+        CS4 tq;
+        CS3 tv;
+        S3 to;
+        const R *src[7];
+        int c;
+        src[0] = q.w, src[1] = q.x, src[2] = q.y, src[3] = q.z, src[4] = v.x, src[5] = v.y, src[6] = v.z;
+        for (c = 0; c < 7; ++c)
+            LOCAL(k_tail_in)(b[c], src[c] + i, 1, 1, n - i);
+        tq.w = b[0], tq.x = b[1], tq.y = b[2], tq.z = b[3];
+        tv.x = b[4], tv.y = b[5], tv.z = b[6];
+        to.x = b[7], to.y = b[8], to.z = b[9];
+        LOCAL(k_rotate_each_soa)(tq, tv, to, VW);
+        LOCAL(k_tail_out)(o.x + i, 1, 1, b[7], n - i);
+        LOCAL(k_tail_out)(o.y + i, 1, 1, b[8], n - i);
+        LOCAL(k_tail_out)(o.z + i, 1, 1, b[9], n - i);
     }
 }
 
@@ -213,8 +284,13 @@ static void LOCAL(k_mul)(const R *a, size_t as, const R *b, size_t bs, R *o, siz
         LOCAL(k_qmul)(aw, ax, ay, az, bw, bx, by, bz, &rw, &rx, &ry, &rz);
         VOP(st4)(o + i * os, os, rw, rx, ry, rz);
     }
-    for (; i < n; ++i)
-        LOCAL(st_q)(o + i * os, QF(mul)(LOCAL(ld_q)(a + i * as), LOCAL(ld_q)(b + i * bs)));
+    if (i < n) {
+        R ab[4 * VW], bb[4 * VW], ob[4 * VW];
+        LOCAL(k_tail_in)(ab, a + i * as, as, 4, n - i);
+        LOCAL(k_tail_in)(bb, b + i * bs, bs, 4, n - i);
+        LOCAL(k_mul)(ab, 4, bb, 4, ob, 4, VW);
+        LOCAL(k_tail_out)(o + i * os, os, 4, ob, n - i);
+    }
 }
 
 static void LOCAL(k_mul_soa)(CS4 a, CS4 b, S4 o, size_t n)
@@ -230,12 +306,24 @@ static void LOCAL(k_mul_soa)(CS4 a, CS4 b, S4 o, size_t n)
         VOP(storeu)(o.y + i, ry);
         VOP(storeu)(o.z + i, rz);
     }
-    for (; i < n; ++i) {
-        Q r = QF(mul)(QF(make)(a.w[i], a.x[i], a.y[i], a.z[i]), QF(make)(b.w[i], b.x[i], b.y[i], b.z[i]));
-        o.w[i] = r.w;
-        o.x[i] = r.x;
-        o.y[i] = r.y;
-        o.z[i] = r.z;
+    if (i < n) {
+        R buf[12][VW];
+        CS4 ta, tb;
+        S4 to;
+        const R *src[8];
+        R *dst[4];
+        int c;
+        src[0] = a.w, src[1] = a.x, src[2] = a.y, src[3] = a.z;
+        src[4] = b.w, src[5] = b.x, src[6] = b.y, src[7] = b.z;
+        dst[0] = o.w, dst[1] = o.x, dst[2] = o.y, dst[3] = o.z;
+        for (c = 0; c < 8; ++c)
+            LOCAL(k_tail_in)(buf[c], src[c] + i, 1, 1, n - i);
+        ta.w = buf[0], ta.x = buf[1], ta.y = buf[2], ta.z = buf[3];
+        tb.w = buf[4], tb.x = buf[5], tb.y = buf[6], tb.z = buf[7];
+        to.w = buf[8], to.x = buf[9], to.y = buf[10], to.z = buf[11];
+        LOCAL(k_mul_soa)(ta, tb, to, VW);
+        for (c = 0; c < 4; ++c)
+            LOCAL(k_tail_out)(dst[c] + i, 1, 1, buf[8 + c], n - i);
     }
 }
 
@@ -251,8 +339,12 @@ static void LOCAL(k_conj)(const R *q, size_t qs, R *o, size_t os, size_t n)
         VOP(ld4)(p, qs, &w, &x, &y, &z);
         VOP(st4)(d, os, w, VOP(neg)(x), VOP(neg)(y), VOP(neg)(z));
     }
-    for (; i < n; ++i)
-        LOCAL(st_q)(o + i * os, QF(conj)(LOCAL(ld_q)(q + i * qs)));
+    if (i < n) {
+        R qb[4 * VW], ob[4 * VW];
+        LOCAL(k_tail_in)(qb, q + i * qs, qs, 4, n - i);
+        LOCAL(k_conj)(qb, 4, ob, 4, VW);
+        LOCAL(k_tail_out)(o + i * os, os, 4, ob, n - i);
+    }
 }
 
 /* |q|² in lq_quat?_dot's order, and the mask of lanes where it lies in
@@ -284,8 +376,12 @@ static void LOCAL(k_inverse)(const R *q, size_t qs, R *o, size_t os, size_t n)
         VOP(st4)(d, os, VOP(div)(w, n2), VOP(div)(VOP(neg)(x), n2), VOP(div)(VOP(neg)(y), n2),
                  VOP(div)(VOP(neg)(z), n2));
     }
-    for (; i < n; ++i)
-        LOCAL(st_q)(o + i * os, QF(inverse)(LOCAL(ld_q)(q + i * qs)));
+    if (i < n) {
+        R qb[4 * VW], ob[4 * VW];
+        LOCAL(k_tail_in)(qb, q + i * qs, qs, 4, n - i);
+        LOCAL(k_inverse)(qb, 4, ob, 4, VW);
+        LOCAL(k_tail_out)(o + i * os, os, 4, ob, n - i);
+    }
 }
 
 /* Lane-wise q / sqrt(|q|²) into d; returns 0 (nothing written) when a
@@ -312,8 +408,12 @@ static void LOCAL(k_normalize)(const R *q, size_t qs, R *o, size_t os, size_t n)
                 LOCAL(st_q)(o + j * os, QF(normalize)(LOCAL(ld_q)(q + j * qs)));
         }
     }
-    for (; i < n; ++i)
-        LOCAL(st_q)(o + i * os, QF(normalize)(LOCAL(ld_q)(q + i * qs)));
+    if (i < n) {
+        R qb[4 * VW], ob[4 * VW];
+        LOCAL(k_tail_in)(qb, q + i * qs, qs, 4, n - i);
+        LOCAL(k_normalize)(qb, 4, ob, 4, VW);
+        LOCAL(k_tail_out)(o + i * os, os, 4, ob, n - i);
+    }
 }
 
 /* ---- nlerp: normalize((1 − t) a + t b'), b' = ±b (lq_quat?_nlerp) ------ */
@@ -345,8 +445,14 @@ static void LOCAL(k_nlerp)(const R *a, size_t as, const R *b, size_t bs, const R
                 LOCAL(st_q)(o + j * os, QF(nlerp)(LOCAL(ld_q)(a + j * as), LOCAL(ld_q)(b + j * bs), t[j]));
         }
     }
-    for (; i < n; ++i)
-        LOCAL(st_q)(o + i * os, QF(nlerp)(LOCAL(ld_q)(a + i * as), LOCAL(ld_q)(b + i * bs), t[i]));
+    if (i < n) {
+        R ab[4 * VW], bb[4 * VW], tb[VW], ob[4 * VW];
+        LOCAL(k_tail_in)(ab, a + i * as, as, 4, n - i);
+        LOCAL(k_tail_in)(bb, b + i * bs, bs, 4, n - i);
+        LOCAL(k_tail_in)(tb, t + i, 1, 1, n - i);
+        LOCAL(k_nlerp)(ab, 4, bb, 4, tb, ob, 4, VW);
+        LOCAL(k_tail_out)(o + i * os, os, 4, ob, n - i);
+    }
 }
 
 /* ---- quaternion → matrix, 2/|q|² scaling (lq_quat?_to_mat3) ------------- */
@@ -412,10 +518,11 @@ static void LOCAL(k_to_mat_gen)(const R *q, size_t qs, R *o, size_t os, size_t n
         }
     }
     if (i < n) {
-        if (dim == 3)
-            KS(to_mat3)(q + i * qs, qs, o + i * os, os, n - i);
-        else
-            KS(to_mat4)(q + i * qs, qs, o + i * os, os, n - i);
+        const size_t cnt = dim == 3 ? 9 : 16;
+        R qb[4 * VW], ob[16 * VW];
+        LOCAL(k_tail_in)(qb, q + i * qs, qs, 4, n - i);
+        LOCAL(k_to_mat_gen)(qb, 4, ob, cnt, VW, dim);
+        LOCAL(k_tail_out)(o + i * os, os, cnt, ob, n - i);
     }
 }
 
@@ -460,9 +567,11 @@ static void LOCAL(k_transform_gen)(const M4 *t, const R *p, size_t ps, R *o, siz
         }
         LOCAL(k_st3)(o + i * os, os, res[0], res[1], res[2]);
     }
-    for (; i < n; ++i) {
-        V3 a = LOCAL(ld_v3)(p + i * ps);
-        LOCAL(st_v3)(o + i * os, points ? M4F(transform_point)(*t, a) : M4F(transform_dir)(*t, a));
+    if (i < n) {
+        R pb[3 * VW], ob[3 * VW];
+        LOCAL(k_tail_in)(pb, p + i * ps, ps, 3, n - i);
+        LOCAL(k_transform_gen)(t, pb, 3, ob, 3, VW, points);
+        LOCAL(k_tail_out)(o + i * os, os, 3, ob, n - i);
     }
 }
 
@@ -568,8 +677,12 @@ static void LOCAL(k_mat3_to_quat)(const R *mp, size_t ms, R *o, size_t os, size_
         LOCAL(k_canonical_sign)(&w, &x, &y, &z);
         VOP(st4)(o + i * os, os, w, x, y, z);
     }
-    if (i < n)
-        KS(mat3_to_quat)(mp + i * ms, ms, o + i * os, os, n - i);
+    if (i < n) {
+        R mb[9 * VW], ob[4 * VW];
+        LOCAL(k_tail_in)(mb, mp + i * ms, ms, 9, n - i);
+        LOCAL(k_mat3_to_quat)(mb, 9, ob, 4, VW);
+        LOCAL(k_tail_out)(o + i * os, os, 4, ob, n - i);
+    }
 }
 
 /* ---- make_continuous (lq_quat?_make_continuous) -------------------------
@@ -805,8 +918,14 @@ static inline void LOCAL(k_slerp_gen)(const R *a, size_t as, const R *b, size_t 
         rz = VOP(sel)(at0, az, VOP(sel)(at1, bz, KMUL(rz, rr)));
         VOP(st4)(o + i * os, os, rw, rx, ry, rz);
     }
-    for (; i < n; ++i)
-        LOCAL(st_q)(o + i * os, LOCAL(k_slerp1)(LOCAL(ld_q)(a + i * as), LOCAL(ld_q)(b + i * bs), t[i], shortest));
+    if (i < n) {
+        R ab[4 * VW], bb[4 * VW], tb[VW], ob[4 * VW];
+        LOCAL(k_tail_in)(ab, a + i * as, as, 4, n - i);
+        LOCAL(k_tail_in)(bb, b + i * bs, bs, 4, n - i);
+        LOCAL(k_tail_in)(tb, t + i, 1, 1, n - i);
+        LOCAL(k_slerp_gen)(ab, 4, bb, 4, tb, ob, 4, VW, shortest);
+        LOCAL(k_tail_out)(o + i * os, os, 4, ob, n - i);
+    }
 }
 
 static void LOCAL(k_slerp)(const R *a, size_t as, const R *b, size_t bs, const R *t, R *o, size_t os, size_t n)
@@ -869,8 +988,12 @@ static void LOCAL(k_from_euler)(const R *ang, size_t as, lq_euler conv, R *o, si
         LOCAL(k_canonical_sign)(&rw, &rx, &ry, &rz);
         VOP(st4)(o + i * os, os, rw, rx, ry, rz);
     }
-    if (i < n)
-        KS(from_euler)(ang + i * as, as, conv, o + i * os, os, n - i);
+    if (i < n) {
+        R eb[3 * VW], ob[4 * VW];
+        LOCAL(k_tail_in)(eb, ang + i * as, as, 3, n - i);
+        LOCAL(k_from_euler)(eb, 3, conv, ob, 4, VW);
+        LOCAL(k_tail_out)(o + i * os, os, 4, ob, n - i);
+    }
 }
 #if !R_IS_FLOAT
 /* ---- angular distance, double (lq_quatd_angular_distance) ---------------
@@ -920,8 +1043,13 @@ static void LOCAL(k_angular_distance)(const R *a, size_t as, const R *b, size_t 
         r = VOP(sel)(low, r, KADD(KSUB_(half_pi, r), half_pi_lo));
         VOP(storeu)(o + i, KMUL(two, r));
     }
-    if (i < n)
-        KS(angular_distance)(a + i * as, as, b + i * bs, bs, o + i, n - i);
+    if (i < n) {
+        R ab[4 * VW], bb[4 * VW], ob[VW];
+        LOCAL(k_tail_in)(ab, a + i * as, as, 4, n - i);
+        LOCAL(k_tail_in)(bb, b + i * bs, bs, 4, n - i);
+        LOCAL(k_angular_distance)(ab, 4, bb, 4, ob, VW);
+        LOCAL(k_tail_out)(o + i, 1, 1, ob, n - i);
+    }
 }
 #endif
 

@@ -162,7 +162,17 @@ static lq_status LOCAL(k_to_euler)(const R *q, size_t qs, lq_euler conv, R *ang,
         }
     }
     if (i < n) {
-        s = KS(to_euler)(q + i * qs, qs, conv, ang + i * as, as, gimbal ? gimbal + i : NULL, n - i);
+        /* The tail as one more block (kernels.inc); its first status is a
+         * real lane's, since the padding lanes repeat the last one. */
+        R qb[4 * VW], eb[3 * VW];
+        int gb[VW];
+        size_t j;
+        LOCAL(k_tail_in)(qb, q + i * qs, qs, 4, n - i);
+        s = LOCAL(k_to_euler)(qb, 4, conv, eb, 3, gimbal ? gb : NULL, VW);
+        LOCAL(k_tail_out)(ang + i * as, as, 3, eb, n - i);
+        if (gimbal)
+            for (j = 0; j < n - i; ++j)
+                gimbal[i + j] = gb[j];
         if (s != LQ_OK && first == LQ_OK)
             first = s;
     }

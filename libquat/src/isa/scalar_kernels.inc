@@ -7,11 +7,14 @@
 #include "elem.inc"
 #include "track_common.inc"
 
+/* Rotating by one q is the matrix path: lq_quat?_to_mat3 once, then
+ * lq_mat3?_mul_vec3 per vector (batch.h). */
 void KS(rotate)(Q q, const R *v, size_t vs, R *o, size_t os, size_t n)
 {
     size_t i;
+    const M3 m = QF(to_mat3)(q);
     for (i = 0; i < n; ++i)
-        LOCAL(st_v3)(o + i * os, QF(rotate)(q, LOCAL(ld_v3)(v + i * vs)));
+        LOCAL(st_v3)(o + i * os, M3F(mul_vec3)(m, LOCAL(ld_v3)(v + i * vs)));
 }
 
 void KS(rotate_each)(const R *q, size_t qs, const R *v, size_t vs, R *o, size_t os, size_t n)
@@ -24,12 +27,13 @@ void KS(rotate_each)(const R *q, size_t qs, const R *v, size_t vs, R *o, size_t 
 void KS(rotate_soa)(Q q, CS3 v, S3 o, size_t n)
 {
     size_t i;
+    const M3 m = QF(to_mat3)(q);
     for (i = 0; i < n; ++i) {
         V3 a, r;
         a.x = v.x[i];
         a.y = v.y[i];
         a.z = v.z[i];
-        r = QF(rotate)(q, a);
+        r = M3F(mul_vec3)(m, a);
         o.x[i] = r.x;
         o.y[i] = r.y;
         o.z[i] = r.z;
