@@ -30,21 +30,28 @@ static const KTAB *LOCAL(kt)(void)
     return &lq_dispatch_table()->KSUB;
 }
 
-/* A packed SoA component array. */
-#define LQ_SOA_(p) LOCAL(arr)((p), 1, 1, n)
-
 /* Each SoA output against every input (exact in-place allowed) and
- * against the other outputs (never allowed). */
+ * against the other outputs (never allowed). Every component array is n
+ * packed numbers, one layout, so two of them share a number exactly when
+ * their byte ranges overlap (lq_arrays_conflict's same-layout case with
+ * stride = element size); tested inline, as the 38 pairs of mul_soa cost
+ * more than the kernel itself at n = 1000 through the general test. */
 static int LOCAL(soa_conflict)(R *const *outs, int n_out, const R *const *ins, int n_in, size_t n)
 {
+    const uintptr_t len = (uintptr_t)(n * sizeof(R));
     int i, j;
     for (i = 0; i < n_out; ++i) {
-        for (j = 0; j < n_in; ++j)
-            if (lq_arrays_conflict(LQ_SOA_(outs[i]), LQ_SOA_(ins[j]), 1))
+        const uintptr_t a = (uintptr_t)outs[i];
+        for (j = 0; j < n_in; ++j) {
+            const uintptr_t b = (uintptr_t)ins[j];
+            if (a != b && a < b + len && b < a + len)
                 return 1;
-        for (j = i + 1; j < n_out; ++j)
-            if (lq_arrays_conflict(LQ_SOA_(outs[i]), LQ_SOA_(outs[j]), 0))
+        }
+        for (j = i + 1; j < n_out; ++j) {
+            const uintptr_t b = (uintptr_t)outs[j];
+            if (a < b + len && b < a + len)
                 return 1;
+        }
     }
     return 0;
 }
@@ -418,6 +425,5 @@ lq_status BF(make_continuous)(R *q, size_t qs, size_t n)
     return LQ_OK;
 }
 
-#undef LQ_SOA_
 #undef LQ_STRIDE_
 #undef LQ_CONFLICT_

@@ -103,6 +103,44 @@ static inline void LOCAL(k_tail_out)(R *p, size_t s, size_t cnt, const R *buf, s
             p[j * s + c] = buf[j * cnt + c];
 }
 
+/* When n >= VW and no output is also an input, the tail is instead the
+ * block of the last VW elements, recomputing up to VW − 1 of them with the
+ * same result (the same inputs through the same block; where a lane's
+ * result depends on its block taking the scalar core, both are within the
+ * op's bound): no copies. Exact in-place calls take the copies, as the
+ * recomputed elements' inputs were overwritten. */
+static inline int LOCAL(k_soa_apart)(R *const *outs, int n_out, const R *const *ins, int n_in)
+{
+    int i, j;
+    for (i = 0; i < n_out; ++i)
+        for (j = 0; j < n_in; ++j)
+            if (outs[i] == ins[j])
+                return 0;
+    return 1;
+}
+
+/* SoA views advanced by k elements. */
+static inline CS3 LOCAL(k_cs3_at)(CS3 v, size_t k)
+{
+    v.x += k, v.y += k, v.z += k;
+    return v;
+}
+static inline S3 LOCAL(k_s3_at)(S3 v, size_t k)
+{
+    v.x += k, v.y += k, v.z += k;
+    return v;
+}
+static inline CS4 LOCAL(k_cs4_at)(CS4 q, size_t k)
+{
+    q.w += k, q.x += k, q.y += k, q.z += k;
+    return q;
+}
+static inline S4 LOCAL(k_s4_at)(S4 q, size_t k)
+{
+    q.w += k, q.x += k, q.y += k, q.z += k;
+    return q;
+}
+
 /* ---- rotate_each: t = 2 (u × v), v' = v + w t + u × t (lq_quat?_rotate) */
 
 static inline void LOCAL(k_rot)(V qw, V ux, V uy, V uz, V x, V y, V z, V *rx, V *ry, V *rz)
@@ -172,13 +210,24 @@ static void LOCAL(k_rotate)(Q q, const R *v, size_t vs, R *o, size_t os, size_t 
         }
         VOP(fence)();
     }
+    if (vs == 3 && os == 3) {
+        /* Packed: a loop of its own, without the layout tests. */
+        for (; i + VW <= n; i += VW) {
+            V x, y, z, rx, ry, rz;
+            VOP(ld3)(v + 3 * i, &x, &y, &z);
+            LOCAL(k_m3v)(&m, x, y, z, &rx, &ry, &rz);
+            VOP(st3)(o + 3 * i, rx, ry, rz);
+        }
+    }
     for (; i + VW <= n; i += VW) {
         V x, y, z, rx, ry, rz;
         LOCAL(k_ld3)(v + i * vs, vs, &x, &y, &z);
         LOCAL(k_m3v)(&m, x, y, z, &rx, &ry, &rz);
         LOCAL(k_st3)(o + i * os, os, rx, ry, rz);
     }
-    if (i < n) {
+    if (i < n && n >= VW && o != v) {
+        LOCAL(k_rotate)(q, v + (n - VW) * vs, vs, o + (n - VW) * os, os, VW);
+    } else if (i < n) {
         R vb[3 * VW], ob[3 * VW];
         LOCAL(k_tail_in)(vb, v + i * vs, vs, 3, n - i);
         LOCAL(k_rotate)(q, vb, 3, ob, 3, VW);
@@ -198,7 +247,9 @@ static void LOCAL(k_rotate_soa)(Q q, CS3 v, S3 o, size_t n)
         VOP(storeu)(o.y + i, ry);
         VOP(storeu)(o.z + i, rz);
     }
-    if (i < n) {
+    if (i < n && n >= VW && LOCAL(k_soa_apart)((R *const[]){o.x, o.y, o.z}, 3, (const R *const[]){v.x, v.y, v.z}, 3)) {
+        LOCAL(k_rotate_soa)(q, LOCAL(k_cs3_at)(v, n - VW), LOCAL(k_s3_at)(o, n - VW), VW);
+    } else if (i < n) {
         R b[6][VW];
         CS3 tv;
         S3 to;
@@ -224,7 +275,9 @@ static void LOCAL(k_rotate_each)(const R *q, size_t qs, const R *v, size_t vs, R
         LOCAL(k_rot)(w, ux, uy, uz, x, y, z, &rx, &ry, &rz);
         LOCAL(k_st3)(o + i * os, os, rx, ry, rz);
     }
-    if (i < n) {
+    if (i < n && n >= VW && o != v && o != q) {
+        LOCAL(k_rotate_each)(q + (n - VW) * qs, qs, v + (n - VW) * vs, vs, o + (n - VW) * os, os, VW);
+    } else if (i < n) {
         R qb[4 * VW], vb[3 * VW], ob[3 * VW];
         LOCAL(k_tail_in)(qb, q + i * qs, qs, 4, n - i);
         LOCAL(k_tail_in)(vb, v + i * vs, vs, 3, n - i);
@@ -244,7 +297,9 @@ static void LOCAL(k_rotate_each_soa)(CS4 q, CS3 v, S3 o, size_t n)
         VOP(storeu)(o.y + i, ry);
         VOP(storeu)(o.z + i, rz);
     }
-    if (i < n) {
+    if (i < n && n >= VW && LOCAL(k_soa_apart)((R *const[]){o.x, o.y, o.z}, 3, (const R *const[]){q.w, q.x, q.y, q.z, v.x, v.y, v.z}, 7)) {
+        LOCAL(k_rotate_each_soa)(LOCAL(k_cs4_at)(q, n - VW), LOCAL(k_cs3_at)(v, n - VW), LOCAL(k_s3_at)(o, n - VW), VW);
+    } else if (i < n) {
         R b[10][VW];
         CS4 tq;
         CS3 tv;
@@ -284,7 +339,9 @@ static void LOCAL(k_mul)(const R *a, size_t as, const R *b, size_t bs, R *o, siz
         LOCAL(k_qmul)(aw, ax, ay, az, bw, bx, by, bz, &rw, &rx, &ry, &rz);
         VOP(st4)(o + i * os, os, rw, rx, ry, rz);
     }
-    if (i < n) {
+    if (i < n && n >= VW && o != a && o != b) {
+        LOCAL(k_mul)(a + (n - VW) * as, as, b + (n - VW) * bs, bs, o + (n - VW) * os, os, VW);
+    } else if (i < n) {
         R ab[4 * VW], bb[4 * VW], ob[4 * VW];
         LOCAL(k_tail_in)(ab, a + i * as, as, 4, n - i);
         LOCAL(k_tail_in)(bb, b + i * bs, bs, 4, n - i);
@@ -306,7 +363,9 @@ static void LOCAL(k_mul_soa)(CS4 a, CS4 b, S4 o, size_t n)
         VOP(storeu)(o.y + i, ry);
         VOP(storeu)(o.z + i, rz);
     }
-    if (i < n) {
+    if (i < n && n >= VW && LOCAL(k_soa_apart)((R *const[]){o.w, o.x, o.y, o.z}, 4, (const R *const[]){a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z}, 8)) {
+        LOCAL(k_mul_soa)(LOCAL(k_cs4_at)(a, n - VW), LOCAL(k_cs4_at)(b, n - VW), LOCAL(k_s4_at)(o, n - VW), VW);
+    } else if (i < n) {
         R buf[12][VW];
         CS4 ta, tb;
         S4 to;
@@ -339,7 +398,9 @@ static void LOCAL(k_conj)(const R *q, size_t qs, R *o, size_t os, size_t n)
         VOP(ld4)(p, qs, &w, &x, &y, &z);
         VOP(st4)(d, os, w, VOP(neg)(x), VOP(neg)(y), VOP(neg)(z));
     }
-    if (i < n) {
+    if (i < n && n >= VW && o != q) {
+        LOCAL(k_conj)(q + (n - VW) * qs, qs, o + (n - VW) * os, os, VW);
+    } else if (i < n) {
         R qb[4 * VW], ob[4 * VW];
         LOCAL(k_tail_in)(qb, q + i * qs, qs, 4, n - i);
         LOCAL(k_conj)(qb, 4, ob, 4, VW);
@@ -376,7 +437,9 @@ static void LOCAL(k_inverse)(const R *q, size_t qs, R *o, size_t os, size_t n)
         VOP(st4)(d, os, VOP(div)(w, n2), VOP(div)(VOP(neg)(x), n2), VOP(div)(VOP(neg)(y), n2),
                  VOP(div)(VOP(neg)(z), n2));
     }
-    if (i < n) {
+    if (i < n && n >= VW && o != q) {
+        LOCAL(k_inverse)(q + (n - VW) * qs, qs, o + (n - VW) * os, os, VW);
+    } else if (i < n) {
         R qb[4 * VW], ob[4 * VW];
         LOCAL(k_tail_in)(qb, q + i * qs, qs, 4, n - i);
         LOCAL(k_inverse)(qb, 4, ob, 4, VW);
@@ -408,7 +471,9 @@ static void LOCAL(k_normalize)(const R *q, size_t qs, R *o, size_t os, size_t n)
                 LOCAL(st_q)(o + j * os, QF(normalize)(LOCAL(ld_q)(q + j * qs)));
         }
     }
-    if (i < n) {
+    if (i < n && n >= VW && o != q) {
+        LOCAL(k_normalize)(q + (n - VW) * qs, qs, o + (n - VW) * os, os, VW);
+    } else if (i < n) {
         R qb[4 * VW], ob[4 * VW];
         LOCAL(k_tail_in)(qb, q + i * qs, qs, 4, n - i);
         LOCAL(k_normalize)(qb, 4, ob, 4, VW);
@@ -445,7 +510,9 @@ static void LOCAL(k_nlerp)(const R *a, size_t as, const R *b, size_t bs, const R
                 LOCAL(st_q)(o + j * os, QF(nlerp)(LOCAL(ld_q)(a + j * as), LOCAL(ld_q)(b + j * bs), t[j]));
         }
     }
-    if (i < n) {
+    if (i < n && n >= VW && o != a && o != b) {
+        LOCAL(k_nlerp)(a + (n - VW) * as, as, b + (n - VW) * bs, bs, t + (n - VW), o + (n - VW) * os, os, VW);
+    } else if (i < n) {
         R ab[4 * VW], bb[4 * VW], tb[VW], ob[4 * VW];
         LOCAL(k_tail_in)(ab, a + i * as, as, 4, n - i);
         LOCAL(k_tail_in)(bb, b + i * bs, bs, 4, n - i);
@@ -517,7 +584,9 @@ static void LOCAL(k_to_mat_gen)(const R *q, size_t qs, R *o, size_t os, size_t n
             VOP(st4)(m + 12, os, zero, zero, zero, one);
         }
     }
-    if (i < n) {
+    if (i < n && n >= VW && o != q) {
+        LOCAL(k_to_mat_gen)(q + (n - VW) * qs, qs, o + (n - VW) * os, os, VW, dim);
+    } else if (i < n) {
         const size_t cnt = dim == 3 ? 9 : 16;
         R qb[4 * VW], ob[16 * VW];
         LOCAL(k_tail_in)(qb, q + i * qs, qs, 4, n - i);
@@ -567,7 +636,9 @@ static void LOCAL(k_transform_gen)(const M4 *t, const R *p, size_t ps, R *o, siz
         }
         LOCAL(k_st3)(o + i * os, os, res[0], res[1], res[2]);
     }
-    if (i < n) {
+    if (i < n && n >= VW && o != p) {
+        LOCAL(k_transform_gen)(t, p + (n - VW) * ps, ps, o + (n - VW) * os, os, VW, points);
+    } else if (i < n) {
         R pb[3 * VW], ob[3 * VW];
         LOCAL(k_tail_in)(pb, p + i * ps, ps, 3, n - i);
         LOCAL(k_transform_gen)(t, pb, 3, ob, 3, VW, points);
@@ -677,7 +748,9 @@ static void LOCAL(k_mat3_to_quat)(const R *mp, size_t ms, R *o, size_t os, size_
         LOCAL(k_canonical_sign)(&w, &x, &y, &z);
         VOP(st4)(o + i * os, os, w, x, y, z);
     }
-    if (i < n) {
+    if (i < n && n >= VW && o != mp) {
+        LOCAL(k_mat3_to_quat)(mp + (n - VW) * ms, ms, o + (n - VW) * os, os, VW);
+    } else if (i < n) {
         R mb[9 * VW], ob[4 * VW];
         LOCAL(k_tail_in)(mb, mp + i * ms, ms, 9, n - i);
         LOCAL(k_mat3_to_quat)(mb, 9, ob, 4, VW);
@@ -918,7 +991,9 @@ static inline void LOCAL(k_slerp_gen)(const R *a, size_t as, const R *b, size_t 
         rz = VOP(sel)(at0, az, VOP(sel)(at1, bz, KMUL(rz, rr)));
         VOP(st4)(o + i * os, os, rw, rx, ry, rz);
     }
-    if (i < n) {
+    if (i < n && n >= VW && o != a && o != b) {
+        LOCAL(k_slerp_gen)(a + (n - VW) * as, as, b + (n - VW) * bs, bs, t + (n - VW), o + (n - VW) * os, os, VW, shortest);
+    } else if (i < n) {
         R ab[4 * VW], bb[4 * VW], tb[VW], ob[4 * VW];
         LOCAL(k_tail_in)(ab, a + i * as, as, 4, n - i);
         LOCAL(k_tail_in)(bb, b + i * bs, bs, 4, n - i);
@@ -988,7 +1063,9 @@ static void LOCAL(k_from_euler)(const R *ang, size_t as, lq_euler conv, R *o, si
         LOCAL(k_canonical_sign)(&rw, &rx, &ry, &rz);
         VOP(st4)(o + i * os, os, rw, rx, ry, rz);
     }
-    if (i < n) {
+    if (i < n && n >= VW && o != ang) {
+        LOCAL(k_from_euler)(ang + (n - VW) * as, as, conv, o + (n - VW) * os, os, VW);
+    } else if (i < n) {
         R eb[3 * VW], ob[4 * VW];
         LOCAL(k_tail_in)(eb, ang + i * as, as, 3, n - i);
         LOCAL(k_from_euler)(eb, 3, conv, ob, 4, VW);
@@ -1043,7 +1120,9 @@ static void LOCAL(k_angular_distance)(const R *a, size_t as, const R *b, size_t 
         r = VOP(sel)(low, r, KADD(KSUB_(half_pi, r), half_pi_lo));
         VOP(storeu)(o + i, KMUL(two, r));
     }
-    if (i < n) {
+    if (i < n && n >= VW && o != a && o != b) {
+        LOCAL(k_angular_distance)(a + (n - VW) * as, as, b + (n - VW) * bs, bs, o + (n - VW), VW);
+    } else if (i < n) {
         R ab[4 * VW], bb[4 * VW], ob[VW];
         LOCAL(k_tail_in)(ab, a + i * as, as, 4, n - i);
         LOCAL(k_tail_in)(bb, b + i * bs, bs, 4, n - i);

@@ -161,7 +161,14 @@ static lq_status LOCAL(k_to_euler)(const R *q, size_t qs, lq_euler conv, R *ang,
                 gimbal[i + (size_t)l] = (int)((bits >> l) & 1u);
         }
     }
-    if (i < n) {
+    if (i < n && n >= VW && ang != q) {
+        /* The last VW elements as one block (kernels.inc): a recomputed
+         * element has the status it had, which was taken first if not OK. */
+        s = LOCAL(k_to_euler)(q + (n - VW) * qs, qs, conv, ang + (n - VW) * as, as, gimbal ? gimbal + (n - VW) : NULL,
+                              VW);
+        if (s != LQ_OK && first == LQ_OK)
+            first = s;
+    } else if (i < n) {
         /* The tail as one more block (kernels.inc); its first status is a
          * real lane's, since the padding lanes repeat the last one. */
         R qb[4 * VW], eb[3 * VW];
