@@ -108,9 +108,8 @@ if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
         -ffp-contract=off
         # errno from libm is never read; without this sqrt() cannot inline.
         -fno-math-errno
-        # Calls between the library's own exported functions bind locally
-        # (no PLT, so they inline): lq_quatf_rotate calling lq_quatf_vec
-        # through the PLT cost 28 ns instead of 3.
+        # Calls between the library's own exported functions in one file
+        # bind locally, so they inline (lq_quatf_vec into lq_quatf_rotate).
         -fno-semantic-interposition)
     if(LIBQUAT_WERROR)
         target_compile_options(libquat_objects PRIVATE -Werror)
@@ -126,6 +125,13 @@ if(LIBQUAT_BUILD_SHARED)
         SOVERSION ${LIBQUAT_SOVERSION}
         EXPORT_NAME libquat
         C_VISIBILITY_PRESET hidden)
+    if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang" AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
+        # The library's calls to its own exported functions in other files
+        # (a kernel calling lq_quatf_to_mat3) bind at link time instead of
+        # through the PLT; -fno-semantic-interposition does the same within
+        # a file.
+        target_link_options(libquat_shared PRIVATE -Wl,-Bsymbolic-functions)
+    endif()
     list(APPEND _lq_targets libquat_shared)
 endif()
 if(LIBQUAT_BUILD_STATIC)
