@@ -55,7 +55,6 @@ option(LIBQUAT_ENABLE_NEON "Build the NEON batch kernels (AArch64)" ${_lq_arm64}
 
 set(LIBQUAT_BATCH_SOURCES
     src/batch/batch_api.c
-    src/batch/validate.c
     src/batch/dispatch.c
     src/batch/cpu_x86.c
     src/isa/isa_scalar.c

@@ -85,17 +85,21 @@ template <> std::unique_ptr<Inputs<double>> &slot<double>() { return g_d; }
 
 template <typename T> Array<T>::Array(std::size_t n) : n_(n)
 {
-    std::size_t bytes = (n * sizeof(T) + 63) / 64 * 64;
-    void *p = std::aligned_alloc(64, bytes ? bytes : 64);
-    if (!p)
+    static std::size_t next_color = 0;
+    const std::size_t offset = (next_color++ % 12) * 320; // bytes; 12 × 5 lines < 4 KiB
+    const std::size_t bytes = (n * sizeof(T) + 63) / 64 * 64;
+    const std::size_t total = (offset + (bytes ? bytes : 64) + 4095) / 4096 * 4096;
+    void *block = std::aligned_alloc(4096, total);
+    if (!block)
         throw std::bad_alloc();
+    T *p = reinterpret_cast<T *>(static_cast<unsigned char *>(block) + offset);
     std::memset(p, 0, bytes);
-    p_.reset(static_cast<T *>(p));
+    p_ = std::unique_ptr<T, Free>(p, Free{block});
 }
 
-template <typename T> void Array<T>::Free::operator()(T *p) const
+template <typename T> void Array<T>::Free::operator()(T *) const
 {
-    std::free(p);
+    std::free(block);
 }
 
 template <typename T>

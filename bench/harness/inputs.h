@@ -25,7 +25,11 @@
 namespace lqbench {
 
 // A 64-byte aligned array of n numbers, zero-filled (so its pages are
-// faulted in before any timing).
+// faulted in before any timing). Successive arrays start at different
+// offsets modulo 4 KiB (a stagger of 5 cache lines): a load whose address
+// matches a recent store's modulo 4 KiB waits for it (4K aliasing), and
+// where malloc happened to place an input and an output that way every
+// library's time rose by about 30 % (rotate, n = 1000).
 template <typename T> class Array {
 public:
     Array() = default;
@@ -37,6 +41,7 @@ public:
 
 private:
     struct Free {
+        void *block = nullptr; // what was allocated; the array lies inside it
         void operator()(T *p) const;
     };
     std::unique_ptr<T, Free> p_;

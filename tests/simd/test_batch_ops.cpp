@@ -209,6 +209,10 @@ template <class T> void run_rotate_ops()
     run_op(rotate_op<T>("rotate (random q)", Q{T(r.w), T(r.x), T(r.y), T(r.z)}));
     run_op(rotate_op<T>("rotate (non-unit q)", Q{T(2), T(0.25), T(-1), T(0.5)}));
     run_op(rotate_op<T>("rotate (zero q)", Q{T(0), T(0), T(0), T(0)}));
+    // |q|² overflows or underflows: the core's rescaling branch.
+    const T big = std::sqrt(std::numeric_limits<T>::max()), tiny = std::numeric_limits<T>::denorm_min();
+    run_op(rotate_op<T>("rotate (huge q)", Q{big, T(-0.5) * big, T(0.25) * big, big}));
+    run_op(rotate_op<T>("rotate (tiny q)", Q{tiny, T(0), T(3) * tiny, T(0)}));
     run_op(rotate_op<T>("rotate (NaN q)", Q{nan, T(0), T(1), T(0)}));
 
     AosOp<T> each;

@@ -5,6 +5,7 @@
 #include "libquat/libquat.h"
 
 #include "batch_internal.h"
+#include "validate.inc"
 
 #define LQ_PRECISION_FLOAT
 #include "real.h"

@@ -160,6 +160,41 @@ static inline void LOCAL(k_rot)(V qw, V ux, V uy, V uz, V x, V y, V z, V *rx, V 
     *rz = KADD(KADD(z, KMUL(qw, tz)), cz);
 }
 
+/* ---- shared lane helpers: |q|² and the rotation matrix ---------------- */
+
+/* |q|² in lq_quat?_dot's order, and the mask of lanes where it lies in
+ * [smallest normal, max] — the only lanes whose scalar branch is the
+ * plain formula. NaN and infinite components fall outside. */
+static inline V LOCAL(k_norm2)(V w, V x, V y, V z, M *in_range)
+{
+    V n2 = KADD(KADD(KADD(KMUL(w, w), KMUL(x, x)), KMUL(y, y)), KMUL(z, z));
+    *in_range = VOP(mand)(VOP(le)(VOP(set1)(R_MIN_NORMAL), n2), VOP(le)(n2, VOP(set1)(R_MAX)));
+    return n2;
+}
+
+/* The rotation matrix of (w, x, y, z), lane-wise, in the core's main
+ * branch of lq_quat?_to_mat3: s = 2/|q|², the products (s·a)·b in its
+ * grouping. *ok: the lanes where |q|² lies in [smallest normal, max], the
+ * only ones where that is the core's branch. */
+static inline void LOCAL(k_quat_m3)(V w, V x, V y, V z, V e[3][3], M *ok)
+{
+    const V one = VOP(set1)(RC(1.0));
+    const V s = VOP(div)(VOP(set1)(RC(2.0)), LOCAL(k_norm2)(w, x, y, z, ok));
+    const V sw = KMUL(s, w), sx = KMUL(s, x), sy = KMUL(s, y);
+    const V xx = KMUL(sx, x), yy = KMUL(sy, y), zz = KMUL(KMUL(s, z), z);
+    const V xy = KMUL(sx, y), xz = KMUL(sx, z), yz = KMUL(sy, z);
+    const V wx = KMUL(sw, x), wy = KMUL(sw, y), wz = KMUL(sw, z);
+    e[0][0] = KSUB_(one, KADD(yy, zz));
+    e[0][1] = KSUB_(xy, wz);
+    e[0][2] = KADD(xz, wy);
+    e[1][0] = KADD(xy, wz);
+    e[1][1] = KSUB_(one, KADD(xx, zz));
+    e[1][2] = KSUB_(yz, wx);
+    e[2][0] = KSUB_(xz, wy);
+    e[2][1] = KADD(yz, wx);
+    e[2][2] = KSUB_(one, KADD(xx, yy));
+}
+
 /* ---- rotate by one q: the matrix path ----------------------------------
  * lq_mat3?_mul_vec3(lq_quat?_to_mat3(q), v): the matrix is made once per
  * call and each vector costs 9 multiplications and 6 additions, half the
@@ -185,16 +220,31 @@ static inline void LOCAL(k_m3v)(const LOCAL(k_m3) *m, V x, V y, V z, V *rx, V *r
     *rz = KADD(KADD(KMUL(m->m[2][0], x), KMUL(m->m[2][1], y)), KMUL(m->m[2][2], z));
 }
 
+/* The matrix of q, each entry broadcast: computed in the lanes (no call
+ * into the core, whose struct passing cost about 12 ns, a third of a
+ * 16-vector call), or by the core where |q|² needs its other branches. */
+static inline LOCAL(k_m3) LOCAL(k_m3_of)(Q q)
+{
+    LOCAL(k_m3) r;
+    M ok;
+    LOCAL(k_quat_m3)(VOP(set1)(q.w), VOP(set1)(q.x), VOP(set1)(q.y), VOP(set1)(q.z), r.m, &ok);
+    if (VOP(bits)(ok) != KFULL) {
+        const M3 mat = QF(to_mat3)(q);
+        r = LOCAL(k_m3_set)(&mat);
+    }
+    return r;
+}
+
 static void LOCAL(k_rotate)(Q q, const R *v, size_t vs, R *o, size_t os, size_t n)
 {
     size_t i = 0;
-    const M3 mat = QF(to_mat3)(q);
-    const LOCAL(k_m3) m = LOCAL(k_m3_set)(&mat);
+    const LOCAL(k_m3) m = LOCAL(k_m3_of)(q);
     int stream = vs == 3 && os == 3 && o != v && n >= LQ_NT_MIN_BYTES / (3 * sizeof(R));
     if (stream) {
         /* Streaming stores need an aligned block start; packed records
          * reach every multiple of the number size within VNT_ALIGN / size
          * elements. */
+        const M3 mat = QF(to_mat3)(q);
         while (i < VNT_ALIGN / sizeof(R) && (uintptr_t)(o + 3 * i) % VNT_ALIGN != 0) {
             LOCAL(st_v3)(o + 3 * i, M3F(mul_vec3)(mat, LOCAL(ld_v3)(v + 3 * i)));
             ++i;
@@ -238,8 +288,7 @@ static void LOCAL(k_rotate)(Q q, const R *v, size_t vs, R *o, size_t os, size_t 
 static void LOCAL(k_rotate_soa)(Q q, CS3 v, S3 o, size_t n)
 {
     size_t i = 0;
-    const M3 mat = QF(to_mat3)(q);
-    const LOCAL(k_m3) m = LOCAL(k_m3_set)(&mat);
+    const LOCAL(k_m3) m = LOCAL(k_m3_of)(q);
     for (; i + VW <= n; i += VW) {
         V rx, ry, rz;
         LOCAL(k_m3v)(&m, VOP(loadu)(v.x + i), VOP(loadu)(v.y + i), VOP(loadu)(v.z + i), &rx, &ry, &rz);
@@ -408,16 +457,6 @@ static void LOCAL(k_conj)(const R *q, size_t qs, R *o, size_t os, size_t n)
     }
 }
 
-/* |q|² in lq_quat?_dot's order, and the mask of lanes where it lies in
- * [smallest normal, max] — the only lanes whose scalar branch is the
- * plain formula. NaN and infinite components fall outside. */
-static inline V LOCAL(k_norm2)(V w, V x, V y, V z, M *in_range)
-{
-    V n2 = KADD(KADD(KADD(KMUL(w, w), KMUL(x, x)), KMUL(y, y)), KMUL(z, z));
-    *in_range = VOP(mand)(VOP(le)(VOP(set1)(R_MIN_NORMAL), n2), VOP(le)(n2, VOP(set1)(R_MAX)));
-    return n2;
-}
-
 static void LOCAL(k_inverse)(const R *q, size_t qs, R *o, size_t os, size_t n)
 {
     size_t i = 0;
@@ -532,11 +571,10 @@ static void LOCAL(k_to_mat_gen)(const R *q, size_t qs, R *o, size_t os, size_t n
     for (; i + VW <= n; i += VW) {
         const R *p = q + i * qs;
         R *m = o + i * os;
-        V w, x, y, z, s;
+        V w, x, y, z, e[3][3];
         M ok;
-        V sw, sx, sy, xx, yy, zz, xy, xz, yz, wx, wy, wz;
         VOP(ld4)(p, qs, &w, &x, &y, &z);
-        s = VOP(div)(VOP(set1)(RC(2.0)), LOCAL(k_norm2)(w, x, y, z, &ok));
+        LOCAL(k_quat_m3)(w, x, y, z, e, &ok);
         if (VOP(bits)(ok) != KFULL) {
             size_t j;
             for (j = i; j < i + VW; ++j) {
@@ -547,24 +585,11 @@ static void LOCAL(k_to_mat_gen)(const R *q, size_t qs, R *o, size_t os, size_t n
             }
             continue;
         }
-        /* The scalar core's products, (s·a)·b, in its grouping. */
-        sw = KMUL(s, w);
-        sx = KMUL(s, x);
-        sy = KMUL(s, y);
-        xx = KMUL(sx, x);
-        yy = KMUL(sy, y);
-        zz = KMUL(KMUL(s, z), z);
-        xy = KMUL(sx, y);
-        xz = KMUL(sx, z);
-        yz = KMUL(sy, z);
-        wx = KMUL(sw, x);
-        wy = KMUL(sw, y);
-        wz = KMUL(sw, z);
         /* Numbers 0..3 and 4..7 of each matrix as 4-number records (the
          * shim's transpose at stride os), number 8 by itself; to_mat4's
          * rows are 4-number records. */
         if (dim == 3) {
-            const V m22 = KSUB_(one, KADD(xx, yy));
+            const V m22 = e[2][2];
             if (os == 9 && i + VW < n) {
                 /* Packed with more elements to come: number 8 as a 4-number
                  * record too, first; its spill into numbers 0..2 of the
@@ -574,13 +599,13 @@ static void LOCAL(k_to_mat_gen)(const R *q, size_t qs, R *o, size_t os, size_t n
             } else {
                 VOP(scatter)(m + 8, os, m22);
             }
-            VOP(st4)(m, os, KSUB_(one, KADD(yy, zz)), KSUB_(xy, wz), KADD(xz, wy), KADD(xy, wz));
-            VOP(st4)(m + 4, os, KSUB_(one, KADD(xx, zz)), KSUB_(yz, wx), KSUB_(xz, wy), KADD(yz, wx));
+            VOP(st4)(m, os, e[0][0], e[0][1], e[0][2], e[1][0]);
+            VOP(st4)(m + 4, os, e[1][1], e[1][2], e[2][0], e[2][1]);
         } else {
             const V zero = VOP(set1)(RC(0.0));
-            VOP(st4)(m, os, KSUB_(one, KADD(yy, zz)), KSUB_(xy, wz), KADD(xz, wy), zero);
-            VOP(st4)(m + 4, os, KADD(xy, wz), KSUB_(one, KADD(xx, zz)), KSUB_(yz, wx), zero);
-            VOP(st4)(m + 8, os, KSUB_(xz, wy), KADD(yz, wx), KSUB_(one, KADD(xx, yy)), zero);
+            VOP(st4)(m, os, e[0][0], e[0][1], e[0][2], zero);
+            VOP(st4)(m + 4, os, e[1][0], e[1][1], e[1][2], zero);
+            VOP(st4)(m + 8, os, e[2][0], e[2][1], e[2][2], zero);
             VOP(st4)(m + 12, os, zero, zero, zero, one);
         }
     }

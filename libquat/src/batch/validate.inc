@@ -1,12 +1,24 @@
-/* validate.c — argument checks shared by every batch entry point: stride
- * resolution and the overlap test between an output and another array. */
+/* validate.inc — argument checks shared by every batch entry point: stride
+ * resolution and the overlap test between an output and another array.
+ * Included once by batch_api.c, so the checks inline into the entry
+ * points (as calls they took a third of a 16-element rotate). */
 #include <stdint.h>
 
 #include "libquat/status.h"
 
-#include "batch_internal.h"
+/* One array argument of a batch call, in bytes, for the overlap test:
+ * n elements of `elem` bytes, `stride` bytes apart. */
+typedef struct lq_array_ {
+    const void *p;
+    size_t elem;
+    size_t stride;
+    size_t n;
+} lq_array_;
 
-lq_status lq_check_stride(size_t *stride, size_t count, size_t n, size_t real_size)
+/* Resolves *stride (0 → count numbers) and checks it: LQ_ERR_BAD_ARGUMENT
+ * when it is smaller than the element or the span (n − 1)·stride + count
+ * numbers of real_size bytes overflows size_t; else LQ_OK. */
+static lq_status lq_check_stride(size_t *stride, size_t count, size_t n, size_t real_size)
 {
     size_t s = *stride == 0 ? count : *stride;
     if (s < count)
@@ -39,7 +51,10 @@ static uintptr_t lq_span_(lq_array_ a)
     return (uintptr_t)((a.n - 1) * a.stride + a.elem);
 }
 
-int lq_arrays_conflict(lq_array_ out, lq_array_ in, int allow_exact)
+/* 1 when `out` and `in` share a byte, else 0. Exact in-place use (same
+ * address, element size, stride and count) is no conflict when
+ * allow_exact is 1. */
+static int lq_arrays_conflict(lq_array_ out, lq_array_ in, int allow_exact)
 {
     uintptr_t a = (uintptr_t)out.p, b = (uintptr_t)in.p;
     if (out.n == 0 || in.n == 0)
