@@ -26,15 +26,28 @@ endif()
 
 # ---- the peers, at their fixed flags -----------------------------------------
 set(LQ_BENCH_PEER_FLAGS -O3 -march=x86-64-v3)
-add_library(lq_bench_peers STATIC
-    peers/peer_plainc.c
-    peers/peer_cglm.c
-    peers/peer_eigen.cpp
-    peers/peer_glm.cpp)
-target_include_directories(lq_bench_peers PUBLIC peers)
-target_link_libraries(lq_bench_peers PRIVATE Eigen3::Eigen glm::glm PkgConfig::CGLM m)
-set_target_properties(lq_bench_peers PROPERTIES C_STANDARD 99 CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
-target_compile_options(lq_bench_peers PRIVATE ${LQ_BENCH_PEER_FLAGS} ${_lq_bench_warn})
+set(_lq_peer_sources peers/peer_plainc.c peers/peer_cglm.c peers/peer_eigen.cpp peers/peer_glm.cpp)
+add_library(lq_bench_peers STATIC ${_lq_peer_sources})
+# The same peers with the compiler's vectorisers off: their code for one
+# element, which libquat's scalar path is compared with (peer_api.h). A
+# shared library of hidden symbols, so its Eigen/GLM instantiations stay
+# apart from the vectorised ones.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    set(LQ_BENCH_NOVEC_FLAGS -fno-tree-vectorize -fno-tree-slp-vectorize)
+else()
+    set(LQ_BENCH_NOVEC_FLAGS -fno-vectorize -fno-slp-vectorize)
+endif()
+add_library(lq_bench_peers_scalar SHARED ${_lq_peer_sources})
+target_compile_definitions(lq_bench_peers_scalar PRIVATE LQ_PEER_SCALAR_BUILD)
+set_target_properties(lq_bench_peers_scalar PROPERTIES
+    C_VISIBILITY_PRESET hidden CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+target_compile_options(lq_bench_peers_scalar PRIVATE ${LQ_BENCH_NOVEC_FLAGS})
+foreach(_peers lq_bench_peers lq_bench_peers_scalar)
+    target_include_directories(${_peers} PUBLIC peers)
+    target_link_libraries(${_peers} PRIVATE Eigen3::Eigen glm::glm PkgConfig::CGLM m)
+    set_target_properties(${_peers} PROPERTIES C_STANDARD 99 CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+    target_compile_options(${_peers} PRIVATE ${LQ_BENCH_PEER_FLAGS} ${_lq_bench_warn})
+endforeach()
 
 # ---- the benchmark harness -----------------------------------------------
 add_executable(lq_bench
@@ -42,7 +55,7 @@ add_executable(lq_bench
     harness/benchmarks.cpp
     harness/check_peers.cpp
     harness/inputs.cpp)
-target_link_libraries(lq_bench PRIVATE lq_bench_peers libquat::libquat benchmark::benchmark)
+target_link_libraries(lq_bench PRIVATE lq_bench_peers lq_bench_peers_scalar libquat::libquat benchmark::benchmark)
 set_target_properties(lq_bench PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 target_compile_options(lq_bench PRIVATE ${_lq_bench_warn})
 
@@ -56,8 +69,10 @@ else()
     set(_lq_bt_name "none")
 endif()
 string(STRIP "${_lq_cflags}" _lq_cflags)
-string(REPLACE ";" " " LQ_BENCH_INFO_PEERS "${LQ_BENCH_PEER_FLAGS}")
-set(LQ_BENCH_INFO_LIBQUAT "${_lq_bt_name} (${_lq_cflags} -ffp-contract=off -fno-math-errno), no -march; the ISA files add their own -m flags, chosen at run time")
+string(REPLACE ";" " " _lq_peer_flags "${LQ_BENCH_PEER_FLAGS}")
+string(REPLACE ";" " " _lq_novec_flags "${LQ_BENCH_NOVEC_FLAGS}")
+set(LQ_BENCH_INFO_PEERS "${_lq_peer_flags} (the -scalar peers add ${_lq_novec_flags})")
+set(LQ_BENCH_INFO_LIBQUAT "${_lq_bt_name} (${_lq_cflags} -ffp-contract=off -fno-math-errno -fno-semantic-interposition), no -march; the ISA files add their own -m flags, chosen at run time")
 set(LQ_BENCH_INFO_COMPILERS "${CMAKE_C_COMPILER_ID} ${CMAKE_C_COMPILER_VERSION}, ${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}")
 configure_file(harness/build_info.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/build_info.h @ONLY)
 target_include_directories(lq_bench PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -7,7 +7,8 @@ Rows: operation x precision x n. Columns: libquat ns/element at every ISA
 measured, the best peer (Eigen, GLM, cglm, the plain C loop) and its
 ns/element, ratio = best peer / best libquat (> 1: libquat is faster), the
 issue's target for that row (PASS/MISS), whether libquat's scalar ISA is no
-slower than the best peer, and the fraction of the memory limit reached
+slower than the best peer's scalar code (the "-scalar" peers: the same
+peers built with the compiler's vectorisers off), and the fraction of the memory limit reached
 (memcpy ns/element / best libquat ns/element). Times are medians over the
 repetitions, divided by n. Standard library only.
 """
@@ -19,6 +20,7 @@ OPS = ["rotate", "rotate_soa", "rotate_each", "mul", "mul_soa", "normalize", "sl
        "sample_track", "to_mat3", "mat3_to_quat", "from_euler", "to_euler", "transform_points"]
 ISAS = ["scalar", "sse2", "avx2", "avx512", "neon"]
 PEERS = ["eigen", "glm", "cglm", "c-loop"]
+SCALAR_PEERS = [q + "-scalar" for q in PEERS]
 
 # The issue's targets: (op, precision) -> list of (kind, bound, sizes or None
 # for every n). kind "ratio": best peer / best libquat >= bound; "mem":
@@ -124,13 +126,14 @@ def main():
     out.write("  ratio = best peer / best libquat (> 1: libquat faster); mem = memcpy of the bytes the op\n"
               "  moves (in + out) / best libquat, i.e. the fraction of the memory-bandwidth limit reached;\n"
               "  sse2→avx2 = SSE2 time / AVX2 time; scalar≤peer: libquat's scalar ISA no slower than the\n"
-              "  best peer. Targets (issue): rotate ≥3× at 1e3 and ≥85% mem at 1e7, rotate_each ≥2×,\n"
+              "  best peer's scalar code (the peers built with their vectorisers off, \"-scalar\"; the\n"
+              "  factor is libquat scalar / that peer). Targets (issue): rotate ≥3× at 1e3 and ≥85% mem at 1e7, rotate_each ≥2×,\n"
               "  mul ≥1.5×, mul_soa ≥2.5×, slerp ≥8×, nlerp ≥3×, to_mat3/normalize/from_euler ≥2×,\n"
               "  double rotate ≥1.3× (float unless noted, every n unless noted). — : not measured / none.\n\n")
 
     headers = ["op", "p", "n"] + isas + ["best peer", "peer ns", "ratio", "target", "scalar≤peer",
                                           "memcpy ns", "mem", "sse2→avx2"]
-    rows, peer_rows, misses, soa_notes = [], [], [], []
+    rows, peer_rows, misses, soa_notes, scalar_misses = [], [], [], [], []
     for op in OPS:
         for p in ("f", "d"):
             for n in sizes:
@@ -144,6 +147,9 @@ def main():
                 mem = t.get("memcpy/%s/%s/%d" % (op, p, n))
                 mem = mem / n if mem is not None else None
                 best_peer = min(peers, key=peers.get) if peers else None
+                speers = {q: t.get("peer/%s/%s/%s/%d" % (q, op, p, n)) for q in SCALAR_PEERS}
+                speers = {q: v / n for q, v in speers.items() if v is not None}
+                best_speer = min(speers, key=speers.get) if speers else None
                 ratio = peers[best_peer] / best_lq if best_peer else None
                 frac = mem / best_lq if mem is not None else None
                 verdicts = []
@@ -160,8 +166,10 @@ def main():
                         misses.append("%s/%s n=%s %s" % (op, p, fmt_n(n), verdicts[-1]))
                 scalar = lq.get("scalar")
                 scalar_ok = "—"
-                if scalar is not None and best_peer:
-                    scalar_ok = "PASS" if scalar <= peers[best_peer] else "MISS (%.2f×)" % (scalar / peers[best_peer])
+                if scalar is not None and best_speer:
+                    scalar_ok = "PASS" if scalar <= speers[best_speer] else "MISS (%.2f×)" % (scalar / speers[best_speer])
+                    if scalar > speers[best_speer]:
+                        scalar_misses.append("%s/%s n=%s (%.2f×)" % (op, p, fmt_n(n), scalar / speers[best_speer]))
                 sse_avx = "—"
                 if lq.get("sse2") and lq.get("avx2"):
                     sse_avx = "%.2f" % (lq["sse2"] / lq["avx2"])
@@ -169,7 +177,8 @@ def main():
                     best_peer or "—", fmt_ns(peers.get(best_peer)) if best_peer else "—",
                     "%.2f" % ratio if ratio is not None else "—", ", ".join(verdicts) or "—", scalar_ok,
                     fmt_ns(mem), "%.0f%%" % (100 * frac) if frac is not None else "—", sse_avx])
-                peer_rows.append([op, p, fmt_n(n)] + [fmt_ns(peers.get(q)) for q in PEERS] + [fmt_ns(best_lq)])
+                peer_rows.append([op, p, fmt_n(n)] + [fmt_ns(peers.get(q)) for q in PEERS] + [fmt_ns(best_lq)] +
+                                 [fmt_ns(speers.get(q)) for q in SCALAR_PEERS] + [fmt_ns(scalar)])
                 if op in ("mul_soa", "rotate_soa"):
                     aos = op.replace("_soa", "")
                     aos_peers = [t.get("peer/%s/%s/%s/%d" % (q, aos, p, n)) for q in PEERS]
@@ -180,13 +189,16 @@ def main():
                                                                             min(aos_peers) / best_lq,
                                                                             fmt_ns(min(aos_peers))))
     render(rows, headers, out)
-    out.write("\nPeers, ns per element (best libquat for reference)\n")
-    render(peer_rows, ["op", "p", "n"] + PEERS + ["libquat"], out)
+    out.write("\nPeers, ns per element (best libquat for reference), then the peers' scalar code beside\n"
+              "libquat's scalar ISA\n")
+    render(peer_rows, ["op", "p", "n"] + PEERS + ["libquat"] + SCALAR_PEERS + ["lq scalar"], out)
     if soa_notes:
         out.write("\nSoA rows are compared above with the plain C SoA loop (no other peer has SoA forms);\n")
         for s in soa_notes:
             out.write("  " + s + "\n")
     out.write("\nTargets missed: %s\n" % ("none" if not misses else "; ".join(misses)))
+    out.write("Scalar path slower than the best peer's scalar code: %s\n"
+              % ("none" if not scalar_misses else "; ".join(scalar_misses)))
 
 
 if __name__ == "__main__":

@@ -97,7 +97,7 @@ template <typename T> void register_group(Op op, std::size_t n, bool with_peers)
         benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State &st) { run_libquat<T>(st, op, isa, n); })
             ->UseRealTime();
     }
-    const Peer<T> *list[4];
+    const Peer<T> *list[kMaxPeers];
     int count = with_peers ? peers<T>(list) : 0;
     for (int k = 0; k < count; ++k) {
         const Peer<T> *p = list[k];
@@ -113,9 +113,11 @@ template <typename T> void register_group(Op op, std::size_t n, bool with_peers)
         ->UseRealTime();
 }
 
-template <> int peers<float>(const Peer<float> *out[4])
+template <> int peers<float>(const Peer<float> *out[kMaxPeers])
 {
-    const Peer<float> *all[4] = {lq_peer_plainc_f(), lq_peer_eigen_f(), lq_peer_glm_f(), lq_peer_cglm_f()};
+    const Peer<float> *all[kMaxPeers] = {lq_peer_plainc_f(),        lq_peer_eigen_f(),       lq_peer_glm_f(),
+                                         lq_peer_cglm_f(),          lq_peer_plainc_scalar_f(), lq_peer_eigen_scalar_f(),
+                                         lq_peer_glm_scalar_f(),    lq_peer_cglm_scalar_f()};
     int k = 0;
     for (const Peer<float> *p : all)
         if (p)
@@ -123,9 +125,11 @@ template <> int peers<float>(const Peer<float> *out[4])
     return k;
 }
 
-template <> int peers<double>(const Peer<double> *out[4])
+template <> int peers<double>(const Peer<double> *out[kMaxPeers])
 {
-    const Peer<double> *all[4] = {lq_peer_plainc_d(), lq_peer_eigen_d(), lq_peer_glm_d(), lq_peer_cglm_d()};
+    const Peer<double> *all[kMaxPeers] = {lq_peer_plainc_d(),        lq_peer_eigen_d(),       lq_peer_glm_d(),
+                                          lq_peer_cglm_d(),          lq_peer_plainc_scalar_d(), lq_peer_eigen_scalar_d(),
+                                          lq_peer_glm_scalar_d(),    lq_peer_cglm_scalar_d()};
     int k = 0;
     for (const Peer<double> *p : all)
         if (p)

@@ -118,7 +118,7 @@ double max_error(Op op, const std::vector<double> &a, const std::vector<double> 
 
 template <typename T> void check_precision(const char *prec, double tol, std::string &report, int &checked)
 {
-    const Peer<T> *list[4];
+    const Peer<T> *list[kMaxPeers];
     int count = peers<T>(list);
     for (const OpInfo &info : kOps) {
         Op op = info.op;

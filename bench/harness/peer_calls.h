@@ -19,9 +19,11 @@ template <> struct PeerOf<double> { using type = lq_peer_d; };
 template <typename T> using Peer = typename PeerOf<T>::type;
 
 // The peers in benchmark order: the plain C loop first (libquat's layout),
-// then the x, y, z, w / column-major ones (see inputs.h). A peer without
-// precision T is left out.
-template <typename T> int peers(const Peer<T> *out[4]);
+// then the x, y, z, w / column-major ones (see inputs.h), then the same
+// four built with the vectorisers off ("-scalar", peer_api.h). A peer
+// without precision T is left out.
+constexpr int kMaxPeers = 8;
+template <typename T> int peers(const Peer<T> *out[kMaxPeers]);
 
 template <typename P> QuatLayout quat_layout(const P &p)
 {

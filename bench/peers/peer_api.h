@@ -63,6 +63,25 @@ extern "C" {
 LQ_BENCH_PEER_TABLE(float, f)
 LQ_BENCH_PEER_TABLE(double, d)
 
+/* Each peer file is compiled twice (bench/CMakeLists.txt): as its users
+ * build it, auto-vectorised, into a static library, and with the
+ * compiler's vectorisers off (LQ_PEER_SCALAR_BUILD) into a shared library
+ * of hidden symbols, so the two builds' inline and template code cannot
+ * mix. The second is each peer's own code for one element (its SIMD
+ * intrinsics included, e.g. Eigen's and cglm's quaternion product), not
+ * vectorised across elements: what libquat's scalar path is compared
+ * with. Its entry points end in _scalar_f / _scalar_d, its names in
+ * "-scalar". */
+#ifdef LQ_PEER_SCALAR_BUILD
+#  define LQ_PEER_ENTRY(lib, sfx) lq_peer_##lib##_scalar_##sfx
+#  define LQ_PEER_NAME(s) s "-scalar"
+#  define LQ_PEER_API __attribute__((visibility("default")))
+#else
+#  define LQ_PEER_ENTRY(lib, sfx) lq_peer_##lib##_##sfx
+#  define LQ_PEER_NAME(s) s
+#  define LQ_PEER_API
+#endif
+
 /* The peers. A peer without double support returns NULL from its _d. */
 const lq_peer_f *lq_peer_eigen_f(void);
 const lq_peer_d *lq_peer_eigen_d(void);
@@ -72,6 +91,14 @@ const lq_peer_f *lq_peer_cglm_f(void);
 const lq_peer_d *lq_peer_cglm_d(void);
 const lq_peer_f *lq_peer_plainc_f(void);
 const lq_peer_d *lq_peer_plainc_d(void);
+const lq_peer_f *lq_peer_eigen_scalar_f(void);
+const lq_peer_d *lq_peer_eigen_scalar_d(void);
+const lq_peer_f *lq_peer_glm_scalar_f(void);
+const lq_peer_d *lq_peer_glm_scalar_d(void);
+const lq_peer_f *lq_peer_cglm_scalar_f(void);
+const lq_peer_d *lq_peer_cglm_scalar_d(void);
+const lq_peer_f *lq_peer_plainc_scalar_f(void);
+const lq_peer_d *lq_peer_plainc_scalar_d(void);
 
 #ifdef __cplusplus
 }

@@ -100,17 +100,17 @@ static void cglm_transform_points(const float *m, const float *p, float *out, si
 }
 
 static const lq_peer_f cglm_table_f = {
-    "cglm", 1, 1, LQ_BENCH_EULER_EXTRINSIC_XYZ, LQ_BENCH_EULER_EXTRINSIC_XYZ,
+    LQ_PEER_NAME("cglm"), 1, 1, LQ_BENCH_EULER_EXTRINSIC_XYZ, LQ_BENCH_EULER_EXTRINSIC_XYZ,
     cglm_rotate, NULL, cglm_rotate_each, cglm_mul, NULL, cglm_normalize, cglm_slerp, cglm_nlerp,
     cglm_sample_track, cglm_to_mat3, cglm_mat3_to_quat, NULL, NULL, cglm_transform_points,
 };
 
-const lq_peer_f *lq_peer_cglm_f(void)
+LQ_PEER_API const lq_peer_f *LQ_PEER_ENTRY(cglm, f)(void)
 {
     return &cglm_table_f;
 }
 
-const lq_peer_d *lq_peer_cglm_d(void)
+LQ_PEER_API const lq_peer_d *LQ_PEER_ENTRY(cglm, d)(void)
 {
     return NULL;
 }

@@ -109,7 +109,7 @@ template <typename Table, typename T> Table make_table()
 {
     using E = EigenPeer<T>;
     Table t{};
-    t.name = "eigen";
+    t.name = LQ_PEER_NAME("eigen");
     t.quat_xyzw = 1;
     t.mat_colmajor = 1;
     t.from_euler_conv = LQ_BENCH_EULER_EXTRINSIC_XYZ;
@@ -134,12 +134,12 @@ const lq_peer_d eigen_d = make_table<lq_peer_d, double>();
 
 } // namespace
 
-const lq_peer_f *lq_peer_eigen_f(void)
+LQ_PEER_API const lq_peer_f *LQ_PEER_ENTRY(eigen, f)(void)
 {
     return &eigen_f;
 }
 
-const lq_peer_d *lq_peer_eigen_d(void)
+LQ_PEER_API const lq_peer_d *LQ_PEER_ENTRY(eigen, d)(void)
 {
     return &eigen_d;
 }

@@ -120,7 +120,7 @@ template <typename Table, typename T> Table make_table()
 {
     using G = GlmPeer<T>;
     Table t{};
-    t.name = "glm";
+    t.name = LQ_PEER_NAME("glm");
     t.quat_xyzw = 1;
     t.mat_colmajor = 1;
     t.from_euler_conv = LQ_BENCH_EULER_EXTRINSIC_XYZ;
@@ -146,12 +146,12 @@ const lq_peer_d glm_d = make_table<lq_peer_d, double>();
 
 } // namespace
 
-const lq_peer_f *lq_peer_glm_f(void)
+LQ_PEER_API const lq_peer_f *LQ_PEER_ENTRY(glm, f)(void)
 {
     return &glm_f;
 }
 
-const lq_peer_d *lq_peer_glm_d(void)
+LQ_PEER_API const lq_peer_d *LQ_PEER_ENTRY(glm, d)(void)
 {
     return &glm_d;
 }

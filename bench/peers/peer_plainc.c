@@ -35,12 +35,12 @@
 #define ATAN2 atan2
 #include "peer_plainc.inc"
 
-const lq_peer_f *lq_peer_plainc_f(void)
+LQ_PEER_API const lq_peer_f *LQ_PEER_ENTRY(plainc, f)(void)
 {
     return &plainc_table_f;
 }
 
-const lq_peer_d *lq_peer_plainc_d(void)
+LQ_PEER_API const lq_peer_d *LQ_PEER_ENTRY(plainc, d)(void)
 {
     return &plainc_table_d;
 }

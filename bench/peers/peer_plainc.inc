@@ -300,7 +300,7 @@ static void SFX(transform_points)(const T *restrict m, const T *restrict p, T *r
 }
 
 static const TABLE SFX(table) = {
-    "c-loop", 0, 0, LQ_BENCH_EULER_EXTRINSIC_XYZ, LQ_BENCH_EULER_EXTRINSIC_XYZ,
+    LQ_PEER_NAME("c-loop"), 0, 0, LQ_BENCH_EULER_EXTRINSIC_XYZ, LQ_BENCH_EULER_EXTRINSIC_XYZ,
     SFX(rotate), SFX(rotate_soa), SFX(rotate_each), SFX(mul), SFX(mul_soa), SFX(normalize), SFX(slerp),
     SFX(nlerp), SFX(sample_track), SFX(to_mat3), SFX(mat3_to_quat), SFX(from_euler), SFX(to_euler),
     SFX(transform_points),
