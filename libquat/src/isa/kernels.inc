@@ -172,6 +172,40 @@ static inline V LOCAL(k_norm2)(V w, V x, V y, V z, M *in_range)
     return n2;
 }
 
+/* VW packed 3×3 matrices (9 numbers each, row-major) from / to SoA
+ * registers, by the shim's 3-record transposes twice: the block's 3·VW
+ * rows are 3-number records, row j of matrix k the record 3k + j, and the
+ * sequence of the records' first numbers is the 3-record interleave of
+ * column 0 (m[0][0], m[1][0], m[2][0] of each matrix), and so on. Six
+ * ld3/st3 and a 3·3·VW-number buffer instead of 4-number records at
+ * stride 9 and a gather or scatter for the ninth number. */
+static inline void LOCAL(k_st9)(R *p, V e[3][3])
+{
+    R col[3][3 * VW];
+    int c, b;
+    for (c = 0; c < 3; ++c)
+        VOP(st3)(col[c], e[0][c], e[1][c], e[2][c]);
+    for (b = 0; b < 3; ++b)
+        VOP(st3)(p + 3 * VW * b, VOP(loadu)(col[0] + VW * b), VOP(loadu)(col[1] + VW * b),
+                 VOP(loadu)(col[2] + VW * b));
+}
+
+/* a[3 row + col] = m[row][col] of the VW matrices at p. */
+static inline void LOCAL(k_ld9)(const R *p, V a[9])
+{
+    R col[3][3 * VW];
+    int c, b;
+    for (b = 0; b < 3; ++b) {
+        V x, y, z;
+        VOP(ld3)(p + 3 * VW * b, &x, &y, &z);
+        VOP(storeu)(col[0] + VW * b, x);
+        VOP(storeu)(col[1] + VW * b, y);
+        VOP(storeu)(col[2] + VW * b, z);
+    }
+    for (c = 0; c < 3; ++c)
+        VOP(ld3)(col[c], &a[c], &a[3 + c], &a[6 + c]);
+}
+
 /* The rotation matrix of (w, x, y, z), lane-wise, in the core's main
  * branch of lq_quat?_to_mat3: s = 2/|q|², the products (s·a)·b in its
  * grouping. *ok: the lanes where |q|² lies in [smallest normal, max], the
@@ -588,17 +622,10 @@ static void LOCAL(k_to_mat_gen)(const R *q, size_t qs, R *o, size_t os, size_t n
         /* Numbers 0..3 and 4..7 of each matrix as 4-number records (the
          * shim's transpose at stride os), number 8 by itself; to_mat4's
          * rows are 4-number records. */
-        if (dim == 3) {
-            const V m22 = e[2][2];
-            if (os == 9 && i + VW < n) {
-                /* Packed with more elements to come: number 8 as a 4-number
-                 * record too, first; its spill into numbers 0..2 of the
-                 * following matrix is overwritten by the stores below or,
-                 * for the last matrix of the block, by the next block. */
-                VOP(st4)(m + 8, os, m22, m22, m22, m22);
-            } else {
-                VOP(scatter)(m + 8, os, m22);
-            }
+        if (dim == 3 && os == 9) {
+            LOCAL(k_st9)(m, e);
+        } else if (dim == 3) {
+            VOP(scatter)(m + 8, os, e[2][2]);
             VOP(st4)(m, os, e[0][0], e[0][1], e[0][2], e[1][0]);
             VOP(st4)(m + 4, os, e[1][1], e[1][2], e[2][0], e[2][1]);
         } else {
@@ -716,9 +743,13 @@ static void LOCAL(k_mat3_to_quat)(const R *mp, size_t ms, R *o, size_t os, size_
         V a[9], c1, c2, c3, ck, r, d, hr, swx, swy, swz, sxy, sxz, syz, w, x, y, z, nrm;
         M ok, p1, p2, p3;
         int e;
-        VOP(ld4)(p, ms, &a[0], &a[1], &a[2], &a[3]);
-        VOP(ld4)(p + 4, ms, &a[4], &a[5], &a[6], &a[7]);
-        a[8] = VOP(gather)(p + 8, ms);
+        if (ms == 9) {
+            LOCAL(k_ld9)(p, a);
+        } else {
+            VOP(ld4)(p, ms, &a[0], &a[1], &a[2], &a[3]);
+            VOP(ld4)(p + 4, ms, &a[4], &a[5], &a[6], &a[7]);
+            a[8] = VOP(gather)(p + 8, ms);
+        }
         ok = VOP(mand)(VOP(le)(mfour, a[0]), VOP(le)(a[0], four));
         for (e = 1; e < 9; ++e)
             ok = VOP(mand)(ok, VOP(mand)(VOP(le)(mfour, a[e]), VOP(le)(a[e], four)));
