@@ -284,8 +284,11 @@ CheckResult simd_vs_scalar(Verifier& v)
     CheckResult r{"simd-vs-scalar", {}, {}, {}};
     IsaRestore restore;
     const lq_quatd q = random_rotations(1, kCheckSeed + 3).front();
-    const Pose scalar_f = rotated(v, "lq_quatf_rotate (scalar core)", q, RotationPath::ScalarFloat);
-    const Pose scalar_d = rotated(v, "lq_quatd_rotate (scalar core)", q, RotationPath::ScalarDouble);
+    // The batch rotate is the scalar core's matrix path (batch.h).
+    const Pose scalar_f = rotated(v, "lq_quatf_to_mat3 + lq_mat3f_mul_vec3 (scalar core)", q,
+                                  RotationPath::CoreMatrixFloat);
+    const Pose scalar_d = rotated(v, "lq_quatd_to_mat3 + lq_mat3d_mul_vec3 (scalar core)", q,
+                                  RotationPath::CoreMatrixDouble);
     const unsigned supported = lq_isa_supported();
     for (int i = 0; i < LQ_ISA_COUNT; ++i) {
         const lq_isa isa = lq_isa(i);

@@ -13,7 +13,7 @@
 //   slerp-vs-euler  the "book" preset track: SLERP and Euler lerp at every
 //                   key → equal; at the widest point of every segment → different
 //   simd-vs-scalar  every supported ISA (lq_isa_force): batch rotate (float and
-//                   double) against the scalar core → equal
+//                   double) against the scalar core's matrix path → equal
 //   sensitivity     one moved vertex, a rotation off by 0.01°, "xyz" against
 //                   "XYZ" for one triple → different
 #pragma once

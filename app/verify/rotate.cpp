@@ -14,6 +14,8 @@ const char* rotation_path_name(RotationPath path)
     case RotationPath::BatchFloat: return "lq_batchf_rotate";
     case RotationPath::ScalarDouble: return "lq_quatd_rotate";
     case RotationPath::ScalarFloat: return "lq_quatf_rotate";
+    case RotationPath::CoreMatrixDouble: return "lq_quatd_to_mat3 + lq_mat3d_mul_vec3";
+    case RotationPath::CoreMatrixFloat: return "lq_quatf_to_mat3 + lq_mat3f_mul_vec3";
     case RotationPath::Matrix: return "lq_quatd_to_mat3 + M*v";
     }
     return "unknown path";
@@ -116,6 +118,29 @@ std::vector<float> rotate_positions(const std::vector<float>& positions, lq_vec3
         std::vector<float> v = centered_f(positions, center);
         for (std::size_t i = 0; i < n; ++i) {
             const lq_vec3f r = lq_quatf_rotate(qf, lq_vec3f{v[3 * i], v[3 * i + 1], v[3 * i + 2]});
+            v[3 * i] = r.x;
+            v[3 * i + 1] = r.y;
+            v[3 * i + 2] = r.z;
+        }
+        uncenter_f(v, center);
+        return v;
+    }
+    case RotationPath::CoreMatrixDouble: {
+        const lq_mat3d m = lq_quatd_to_mat3(q);
+        std::vector<double> v = centered_d(positions, center);
+        for (std::size_t i = 0; i < n; ++i) {
+            const lq_vec3d r = lq_mat3d_mul_vec3(m, lq_vec3d{v[3 * i], v[3 * i + 1], v[3 * i + 2]});
+            v[3 * i] = r.x;
+            v[3 * i + 1] = r.y;
+            v[3 * i + 2] = r.z;
+        }
+        return uncentered_d(v, center);
+    }
+    case RotationPath::CoreMatrixFloat: {
+        const lq_mat3f m = lq_quatf_to_mat3(lq_quatd_to_quatf(q));
+        std::vector<float> v = centered_f(positions, center);
+        for (std::size_t i = 0; i < n; ++i) {
+            const lq_vec3f r = lq_mat3f_mul_vec3(m, lq_vec3f{v[3 * i], v[3 * i + 1], v[3 * i + 2]});
             v[3 * i] = r.x;
             v[3 * i + 1] = r.y;
             v[3 * i + 2] = r.z;

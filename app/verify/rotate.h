@@ -16,6 +16,11 @@ enum class RotationPath {
     BatchFloat,    // lq_batchf_rotate (float)
     ScalarDouble,  // lq_quatd_rotate per vertex (the scalar core)
     ScalarFloat,   // lq_quatf_rotate per vertex (the scalar core, float)
+    // lq_quat?_to_mat3 once, lq_mat3?_mul_vec3 per vertex: the scalar
+    // core's definition of the batch rotate (batch.h), which every ISA
+    // must match bit for bit.
+    CoreMatrixDouble,
+    CoreMatrixFloat,
     Matrix         // lq_quatd_to_mat3, then a plain M·v per vertex (double)
 };
 

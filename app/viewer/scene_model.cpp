@@ -86,7 +86,9 @@ std::vector<float> trail_points(const SceneModel& model, std::size_t view, std::
     for (std::size_t i = 0; i < n; ++i) {
         const double ti = n == 1 ? t1 : t0 + (t1 - t0) * static_cast<double>(i) / static_cast<double>(n - 1);
         const lq_quatf q = lq_quatf_normalize(lq_quatd_to_quatf(model.orientation(view, ti)));
-        const lq_vec3f p = lq_quatf_rotate(q, v);
+        // The mesh's own rotation (lq_batchf_rotate's matrix path), so the
+        // trail ends exactly on the drawn vertex.
+        const lq_vec3f p = lq_mat3f_mul_vec3(lq_quatf_to_mat3(q), v);
         out.push_back(p.x);
         out.push_back(p.y);
         out.push_back(p.z);

@@ -5,8 +5,9 @@
  *   - the header and the linked library agree on the version;
  *   - q = 90 degrees about z turns (1, 0, 0) into (0, 1, 0);
  *   - the batch path (dispatched SIMD kernels, with a tail) rotates
- *     (x, y, z) into (-y, x, z) and matches the scalar function exactly
- *     (batch.h: every ISA returns the scalar core's result bit for bit).
+ *     (x, y, z) into (-y, x, z) and matches its scalar definition exactly
+ *     (batch.h: lq_mat3d_mul_vec3(lq_quatd_to_mat3(q), v), bit for bit
+ *     under every ISA).
  * Prints one line naming the version and the active ISA. */
 #include <math.h>
 #include <stdio.h>
@@ -59,7 +60,7 @@ int main(void)
     }
     for (i = 0; i < N_VECTORS; ++i) {
         const lq_vec3d in = {v[3 * i], v[3 * i + 1], v[3 * i + 2]};
-        const lq_vec3d s = lq_quatd_rotate(q, in);
+        const lq_vec3d s = lq_mat3d_mul_vec3(lq_quatd_to_mat3(q), in);
         const double *b = out + 3 * i;
         if (!near(b[0], -in.y) || !near(b[1], in.x) || !near(b[2], in.z)) {
             fprintf(stderr, "batch vector %d: (%g, %g, %g), expected (%g, %g, %g)\n", i, b[0], b[1],
@@ -67,7 +68,7 @@ int main(void)
             ++failures;
         }
         if (b[0] != s.x || b[1] != s.y || b[2] != s.z) {
-            fprintf(stderr, "batch vector %d differs from lq_quatd_rotate under ISA %s\n", i,
+            fprintf(stderr, "batch vector %d differs from lq_mat3d_mul_vec3(lq_quatd_to_mat3(q), v) under ISA %s\n", i,
                     lq_isa_name(lq_isa_active()));
             ++failures;
         }

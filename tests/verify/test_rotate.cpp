@@ -9,8 +9,10 @@ namespace {
 
 using lqverify::RotationPath;
 
-const RotationPath kPaths[] = {RotationPath::BatchDouble, RotationPath::BatchFloat, RotationPath::ScalarDouble,
-                               RotationPath::ScalarFloat, RotationPath::Matrix};
+const RotationPath kPaths[] = {RotationPath::BatchDouble,      RotationPath::BatchFloat,
+                               RotationPath::ScalarDouble,     RotationPath::ScalarFloat,
+                               RotationPath::CoreMatrixDouble, RotationPath::CoreMatrixFloat,
+                               RotationPath::Matrix};
 
 TEST(Rotate, QuarterTurnAboutZAboutTheCentre)
 {
@@ -41,6 +43,19 @@ TEST(Rotate, PathsAgree)
     for (RotationPath path : kPaths)
         EXPECT_LE(lqverify::max_abs_difference(ref, lqverify::rotate_positions(p, {0.1, 0.2, 0.3}, q, path)), 2e-6)
             << lqverify::rotation_path_name(path);
+}
+
+TEST(Rotate, BatchIsTheCoreMatrixPathBitForBit)
+{
+    const lq_quatd q = lq_quatd_normalize(lq_quatd{0.3, -0.5, 0.7, 0.1});
+    std::vector<float> p;
+    for (int i = 0; i < 301; ++i)
+        p.push_back(float(std::cos(i * 0.41) * 2));
+    const lq_vec3d c{0.1, 0.2, 0.3};
+    EXPECT_EQ(lqverify::rotate_positions(p, c, q, RotationPath::BatchFloat),
+              lqverify::rotate_positions(p, c, q, RotationPath::CoreMatrixFloat));
+    EXPECT_EQ(lqverify::rotate_positions(p, c, q, RotationPath::BatchDouble),
+              lqverify::rotate_positions(p, c, q, RotationPath::CoreMatrixDouble));
 }
 
 TEST(Rotate, IdentityMatrixAndEmptyInput)

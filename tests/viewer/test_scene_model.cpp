@@ -1,5 +1,5 @@
 // The scene model: what each view shows matches lqapp::sample, and the
-// batch-rotated mesh matches lq_quatf_rotate vertex by vertex.
+// batch-rotated mesh matches the scalar core's matrix path vertex by vertex.
 #include "scene_model.h"
 
 #include "common/builtin_meshes.h"
@@ -59,7 +59,7 @@ TEST(SceneModel, ViewsAgreeAtKeysAndDifferBetween)
     EXPECT_GT(lq_quatd_angular_distance(m.orientation(0, mid), m.orientation(1, mid)), 0.05);
 }
 
-TEST(SceneModel, BatchRotatedVerticesMatchScalarRotate)
+TEST(SceneModel, BatchRotatedVerticesMatchTheCoreMatrixPath)
 {
     const SceneModel m = default_scene();
     const std::size_t n = m.mesh.vertex_count();
@@ -71,8 +71,9 @@ TEST(SceneModel, BatchRotatedVerticesMatchScalarRotate)
     for (std::size_t i = 0; i < n; ++i) {
         const lq_vec3f p{m.mesh.positions[3 * i], m.mesh.positions[3 * i + 1], m.mesh.positions[3 * i + 2]};
         const lq_vec3f nn{m.mesh.normals[3 * i], m.mesh.normals[3 * i + 1], m.mesh.normals[3 * i + 2]};
-        const lq_vec3f rp = lq_quatf_rotate(qf, p), rn = lq_quatf_rotate(qf, nn);
-        // Every ISA returns the scalar core's result bit for bit (batch.h).
+        const lq_mat3f r = lq_quatf_to_mat3(qf);
+        const lq_vec3f rp = lq_mat3f_mul_vec3(r, p), rn = lq_mat3f_mul_vec3(r, nn);
+        // Every ISA returns the scalar core's matrix path bit for bit (batch.h).
         ASSERT_EQ(pos[3 * i], rp.x) << i;
         ASSERT_EQ(pos[3 * i + 1], rp.y) << i;
         ASSERT_EQ(pos[3 * i + 2], rp.z) << i;
