@@ -87,6 +87,21 @@ std::vector<float> transform_positions(const std::vector<float>& positions, lq_v
     return uncentered_d(v, center);
 }
 
+namespace {
+
+// v[i] = f(v[i]) for every x, y, z triple of v, in place.
+template <class Vec, class Real, class F> void each_vertex(std::vector<Real>& v, F f)
+{
+    for (std::size_t i = 0; i + 2 < v.size(); i += 3) {
+        const Vec r = f(Vec{v[i], v[i + 1], v[i + 2]});
+        v[i] = r.x;
+        v[i + 1] = r.y;
+        v[i + 2] = r.z;
+    }
+}
+
+}  // namespace
+
 std::vector<float> rotate_positions(const std::vector<float>& positions, lq_vec3d center, lq_quatd q,
                                     RotationPath path)
 {
@@ -99,12 +114,7 @@ std::vector<float> rotate_positions(const std::vector<float>& positions, lq_vec3
     }
     case RotationPath::ScalarDouble: {
         std::vector<double> v = centered_d(positions, center);
-        for (std::size_t i = 0; i < n; ++i) {
-            const lq_vec3d r = lq_quatd_rotate(q, lq_vec3d{v[3 * i], v[3 * i + 1], v[3 * i + 2]});
-            v[3 * i] = r.x;
-            v[3 * i + 1] = r.y;
-            v[3 * i + 2] = r.z;
-        }
+        each_vertex<lq_vec3d>(v, [&](lq_vec3d p) { return lq_quatd_rotate(q, p); });
         return uncentered_d(v, center);
     }
     case RotationPath::BatchFloat: {
@@ -116,35 +126,20 @@ std::vector<float> rotate_positions(const std::vector<float>& positions, lq_vec3
     case RotationPath::ScalarFloat: {
         const lq_quatf qf = lq_quatd_to_quatf(q);
         std::vector<float> v = centered_f(positions, center);
-        for (std::size_t i = 0; i < n; ++i) {
-            const lq_vec3f r = lq_quatf_rotate(qf, lq_vec3f{v[3 * i], v[3 * i + 1], v[3 * i + 2]});
-            v[3 * i] = r.x;
-            v[3 * i + 1] = r.y;
-            v[3 * i + 2] = r.z;
-        }
+        each_vertex<lq_vec3f>(v, [&](lq_vec3f p) { return lq_quatf_rotate(qf, p); });
         uncenter_f(v, center);
         return v;
     }
     case RotationPath::CoreMatrixDouble: {
         const lq_mat3d m = lq_quatd_to_mat3(q);
         std::vector<double> v = centered_d(positions, center);
-        for (std::size_t i = 0; i < n; ++i) {
-            const lq_vec3d r = lq_mat3d_mul_vec3(m, lq_vec3d{v[3 * i], v[3 * i + 1], v[3 * i + 2]});
-            v[3 * i] = r.x;
-            v[3 * i + 1] = r.y;
-            v[3 * i + 2] = r.z;
-        }
+        each_vertex<lq_vec3d>(v, [&](lq_vec3d p) { return lq_mat3d_mul_vec3(m, p); });
         return uncentered_d(v, center);
     }
     case RotationPath::CoreMatrixFloat: {
         const lq_mat3f m = lq_quatf_to_mat3(lq_quatd_to_quatf(q));
         std::vector<float> v = centered_f(positions, center);
-        for (std::size_t i = 0; i < n; ++i) {
-            const lq_vec3f r = lq_mat3f_mul_vec3(m, lq_vec3f{v[3 * i], v[3 * i + 1], v[3 * i + 2]});
-            v[3 * i] = r.x;
-            v[3 * i + 1] = r.y;
-            v[3 * i + 2] = r.z;
-        }
+        each_vertex<lq_vec3f>(v, [&](lq_vec3f p) { return lq_mat3f_mul_vec3(m, p); });
         uncenter_f(v, center);
         return v;
     }

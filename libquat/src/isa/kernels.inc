@@ -141,6 +141,52 @@ static inline S4 LOCAL(k_s4_at)(S4 q, size_t k)
     return q;
 }
 
+/* SoA tails through the copies: elements i .. i + r − 1 of each component
+ * into b (k_tail_in per component) as a view, a view of output buffers,
+ * and their first r elements back to o. */
+static inline CS3 LOCAL(k_cs3_tail)(CS3 v, size_t i, size_t r, R b[3][VW])
+{
+    LOCAL(k_tail_in)(b[0], v.x + i, 1, 1, r);
+    LOCAL(k_tail_in)(b[1], v.y + i, 1, 1, r);
+    LOCAL(k_tail_in)(b[2], v.z + i, 1, 1, r);
+    v.x = b[0], v.y = b[1], v.z = b[2];
+    return v;
+}
+static inline CS4 LOCAL(k_cs4_tail)(CS4 q, size_t i, size_t r, R b[4][VW])
+{
+    LOCAL(k_tail_in)(b[0], q.w + i, 1, 1, r);
+    LOCAL(k_tail_in)(b[1], q.x + i, 1, 1, r);
+    LOCAL(k_tail_in)(b[2], q.y + i, 1, 1, r);
+    LOCAL(k_tail_in)(b[3], q.z + i, 1, 1, r);
+    q.w = b[0], q.x = b[1], q.y = b[2], q.z = b[3];
+    return q;
+}
+static inline S3 LOCAL(k_s3_buf)(R b[3][VW])
+{
+    S3 o;
+    o.x = b[0], o.y = b[1], o.z = b[2];
+    return o;
+}
+static inline S4 LOCAL(k_s4_buf)(R b[4][VW])
+{
+    S4 o;
+    o.w = b[0], o.x = b[1], o.y = b[2], o.z = b[3];
+    return o;
+}
+static inline void LOCAL(k_s3_tail_out)(S3 o, size_t i, size_t r, R b[3][VW])
+{
+    LOCAL(k_tail_out)(o.x + i, 1, 1, b[0], r);
+    LOCAL(k_tail_out)(o.y + i, 1, 1, b[1], r);
+    LOCAL(k_tail_out)(o.z + i, 1, 1, b[2], r);
+}
+static inline void LOCAL(k_s4_tail_out)(S4 o, size_t i, size_t r, R b[4][VW])
+{
+    LOCAL(k_tail_out)(o.w + i, 1, 1, b[0], r);
+    LOCAL(k_tail_out)(o.x + i, 1, 1, b[1], r);
+    LOCAL(k_tail_out)(o.y + i, 1, 1, b[2], r);
+    LOCAL(k_tail_out)(o.z + i, 1, 1, b[3], r);
+}
+
 /* ---- rotate_each: t = 2 (u × v), v' = v + w t + u × t (lq_quat?_rotate) */
 
 static inline void LOCAL(k_rot)(V qw, V ux, V uy, V uz, V x, V y, V z, V *rx, V *ry, V *rz)
@@ -330,21 +376,13 @@ static void LOCAL(k_rotate_soa)(Q q, CS3 v, S3 o, size_t n)
         VOP(storeu)(o.y + i, ry);
         VOP(storeu)(o.z + i, rz);
     }
-    if (i < n && n >= VW && LOCAL(k_soa_apart)((R *const[]){o.x, o.y, o.z}, 3, (const R *const[]){v.x, v.y, v.z}, 3)) {
+    if (i < n && n >= VW &&
+        LOCAL(k_soa_apart)((R *const[]){o.x, o.y, o.z}, 3, (const R *const[]){v.x, v.y, v.z}, 3)) {
         LOCAL(k_rotate_soa)(q, LOCAL(k_cs3_at)(v, n - VW), LOCAL(k_s3_at)(o, n - VW), VW);
     } else if (i < n) {
-        R b[6][VW];
-        CS3 tv;
-        S3 to;
-        LOCAL(k_tail_in)(b[0], v.x + i, 1, 1, n - i);
-        LOCAL(k_tail_in)(b[1], v.y + i, 1, 1, n - i);
-        LOCAL(k_tail_in)(b[2], v.z + i, 1, 1, n - i);
-        tv.x = b[0], tv.y = b[1], tv.z = b[2];
-        to.x = b[3], to.y = b[4], to.z = b[5];
-        LOCAL(k_rotate_soa)(q, tv, to, VW);
-        LOCAL(k_tail_out)(o.x + i, 1, 1, b[3], n - i);
-        LOCAL(k_tail_out)(o.y + i, 1, 1, b[4], n - i);
-        LOCAL(k_tail_out)(o.z + i, 1, 1, b[5], n - i);
+        R vb[3][VW], ob[3][VW];
+        LOCAL(k_rotate_soa)(q, LOCAL(k_cs3_tail)(v, i, n - i, vb), LOCAL(k_s3_buf)(ob), VW);
+        LOCAL(k_s3_tail_out)(o, i, n - i, ob);
     }
 }
 
@@ -380,25 +418,16 @@ static void LOCAL(k_rotate_each_soa)(CS4 q, CS3 v, S3 o, size_t n)
         VOP(storeu)(o.y + i, ry);
         VOP(storeu)(o.z + i, rz);
     }
-    if (i < n && n >= VW && LOCAL(k_soa_apart)((R *const[]){o.x, o.y, o.z}, 3, (const R *const[]){q.w, q.x, q.y, q.z, v.x, v.y, v.z}, 7)) {
-        LOCAL(k_rotate_each_soa)(LOCAL(k_cs4_at)(q, n - VW), LOCAL(k_cs3_at)(v, n - VW), LOCAL(k_s3_at)(o, n - VW), VW);
+    if (i < n && n >= VW &&
+        LOCAL(k_soa_apart)((R *const[]){o.x, o.y, o.z}, 3,
+                           (const R *const[]){q.w, q.x, q.y, q.z, v.x, v.y, v.z}, 7)) {
+        LOCAL(k_rotate_each_soa)(LOCAL(k_cs4_at)(q, n - VW), LOCAL(k_cs3_at)(v, n - VW), LOCAL(k_s3_at)(o, n - VW),
+                                 VW);
     } else if (i < n) {
-        R b[10][VW];
-        CS4 tq;
-        CS3 tv;
-        S3 to;
-        const R *src[7];
-        int c;
-        src[0] = q.w, src[1] = q.x, src[2] = q.y, src[3] = q.z, src[4] = v.x, src[5] = v.y, src[6] = v.z;
-        for (c = 0; c < 7; ++c)
-            LOCAL(k_tail_in)(b[c], src[c] + i, 1, 1, n - i);
-        tq.w = b[0], tq.x = b[1], tq.y = b[2], tq.z = b[3];
-        tv.x = b[4], tv.y = b[5], tv.z = b[6];
-        to.x = b[7], to.y = b[8], to.z = b[9];
-        LOCAL(k_rotate_each_soa)(tq, tv, to, VW);
-        LOCAL(k_tail_out)(o.x + i, 1, 1, b[7], n - i);
-        LOCAL(k_tail_out)(o.y + i, 1, 1, b[8], n - i);
-        LOCAL(k_tail_out)(o.z + i, 1, 1, b[9], n - i);
+        R qb[4][VW], vb[3][VW], ob[3][VW];
+        LOCAL(k_rotate_each_soa)(LOCAL(k_cs4_tail)(q, i, n - i, qb), LOCAL(k_cs3_tail)(v, i, n - i, vb),
+                                 LOCAL(k_s3_buf)(ob), VW);
+        LOCAL(k_s3_tail_out)(o, i, n - i, ob);
     }
 }
 
@@ -446,26 +475,15 @@ static void LOCAL(k_mul_soa)(CS4 a, CS4 b, S4 o, size_t n)
         VOP(storeu)(o.y + i, ry);
         VOP(storeu)(o.z + i, rz);
     }
-    if (i < n && n >= VW && LOCAL(k_soa_apart)((R *const[]){o.w, o.x, o.y, o.z}, 4, (const R *const[]){a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z}, 8)) {
+    if (i < n && n >= VW &&
+        LOCAL(k_soa_apart)((R *const[]){o.w, o.x, o.y, o.z}, 4,
+                           (const R *const[]){a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z}, 8)) {
         LOCAL(k_mul_soa)(LOCAL(k_cs4_at)(a, n - VW), LOCAL(k_cs4_at)(b, n - VW), LOCAL(k_s4_at)(o, n - VW), VW);
     } else if (i < n) {
-        R buf[12][VW];
-        CS4 ta, tb;
-        S4 to;
-        const R *src[8];
-        R *dst[4];
-        int c;
-        src[0] = a.w, src[1] = a.x, src[2] = a.y, src[3] = a.z;
-        src[4] = b.w, src[5] = b.x, src[6] = b.y, src[7] = b.z;
-        dst[0] = o.w, dst[1] = o.x, dst[2] = o.y, dst[3] = o.z;
-        for (c = 0; c < 8; ++c)
-            LOCAL(k_tail_in)(buf[c], src[c] + i, 1, 1, n - i);
-        ta.w = buf[0], ta.x = buf[1], ta.y = buf[2], ta.z = buf[3];
-        tb.w = buf[4], tb.x = buf[5], tb.y = buf[6], tb.z = buf[7];
-        to.w = buf[8], to.x = buf[9], to.y = buf[10], to.z = buf[11];
-        LOCAL(k_mul_soa)(ta, tb, to, VW);
-        for (c = 0; c < 4; ++c)
-            LOCAL(k_tail_out)(dst[c] + i, 1, 1, buf[8 + c], n - i);
+        R ab[4][VW], bb[4][VW], ob[4][VW];
+        LOCAL(k_mul_soa)(LOCAL(k_cs4_tail)(a, i, n - i, ab), LOCAL(k_cs4_tail)(b, i, n - i, bb), LOCAL(k_s4_buf)(ob),
+                         VW);
+        LOCAL(k_s4_tail_out)(o, i, n - i, ob);
     }
 }
 
