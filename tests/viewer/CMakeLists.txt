@@ -60,6 +60,10 @@ if(TARGET quat-viewer)
     add_test(NAME viewer_test_gui
              COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_with_display.sh $<TARGET_FILE:viewer_test_gui>)
     set_tests_properties(viewer_test_gui PROPERTIES LABELS viewer SKIP_RETURN_CODE 77 TIMEOUT 120)
+    # Never both at once: two xvfb-run -a started together can pick the same
+    # display number, and the first to finish takes the other's X server
+    # down with it ("bad X server connection" in the middle of a test).
+    set_tests_properties(viewer_test_render viewer_test_gui PROPERTIES RESOURCE_LOCK xvfb_display)
     if(LIBQUAT_SANITIZE)
         # The X tests sanitized (the GUI in one process here, the binary's
         # renders and exports in viewer_test_render): ASan and UBSan check
