@@ -22,7 +22,10 @@ set(LIBQUAT_PUBLIC_HEADERS
 
 # The scalar core: the reference implementation every other path is
 # checked against. Each module compiles its *.inc body once per precision.
-set(LIBQUAT_CORE_SOURCES
+# The build compiles them, with the loops of the scalar kernels, as one
+# unit (src/scalar_unit.c says why); LIBQUAT_CORE_FILES are its parts.
+set(LIBQUAT_CORE_SOURCES src/scalar_unit.c)
+set(LIBQUAT_CORE_FILES
     src/core/status.c
     src/core/version.c
     src/core/quat_ops.c
@@ -32,7 +35,9 @@ set(LIBQUAT_CORE_SOURCES
     src/core/euler_names.c
     src/core/interp.c
     src/core/decompose.c
-    src/core/eigen_sym4.c)
+    src/core/eigen_sym4.c
+    src/isa/scalar_loops.c)
+set_source_files_properties(${LIBQUAT_CORE_FILES} PROPERTIES HEADER_FILE_ONLY ON)
 
 # ---- batch paths: entry points, dispatch, one kernel table per ISA ------
 # LIBQUAT_DISPATCH=ON: every enabled ISA file is compiled with its own
@@ -77,10 +82,15 @@ if(LIBQUAT_DISPATCH AND _lq_x86 AND CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
         COMPILE_OPTIONS "-mavx512f;-mavx512vl;-mavx512dq;-mavx512bw;-mfma")
 endif()
 
+# The scalar unit without the SLP vectoriser (src/scalar_unit.c says why).
+if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
+    set_source_files_properties(src/scalar_unit.c PROPERTIES COMPILE_OPTIONS "-fno-tree-slp-vectorize")
+endif()
+
 find_library(LIBQUAT_LIBM m)
 
 # Compiled once (position independent) and linked into both libraries.
-add_library(libquat_objects OBJECT ${LIBQUAT_CORE_SOURCES} ${LIBQUAT_BATCH_SOURCES})
+add_library(libquat_objects OBJECT ${LIBQUAT_CORE_SOURCES} ${LIBQUAT_CORE_FILES} ${LIBQUAT_BATCH_SOURCES})
 set_target_properties(libquat_objects PROPERTIES
     C_STANDARD 99
     C_STANDARD_REQUIRED ON

@@ -7,9 +7,9 @@
 // macros (the shim below, in place of real.h) and includes the bodies
 // unchanged, so the operations counted are the ones the library executes.
 // The shim needs only three things real.h does not do:
-//   - LOCAL(name) gets a different suffix per body: every body includes
-//     helpers.inc, whose file-static helpers would otherwise be defined
-//     three times in one translation unit;
+//   - LOCAL(name) is one suffix for the three bodies, which share the
+//     file-static helpers of helpers.inc (guarded once per precision, as
+//     in libquat's own single unit, src/scalar_unit.c);
 //   - a few functions are called before their definition or across
 //     bodies (libquat declares them in its public headers), so they are
 //     declared before the bodies;
@@ -63,19 +63,15 @@ Tally g_tally;
 // libquat's public headers declare them.
 Q QF(make)(R w, R x, R y, R z);
 Q QF(neg)(Q q);
+R QF(norm)(Q q);
+Q QF(normalize)(Q q);
 M3 M3F(identity)(void);
 R M3F(det)(M3 m);
 M3 M4F(get_mat3)(M4 m);
 
-#define LOCAL(name) name##_ops
+#define LOCAL(name) name##_counted
 #include "quat_ops.inc"
-#undef LOCAL
-
-#define LOCAL(name) name##_convert
 #include "convert.inc"
-#undef LOCAL
-
-#define LOCAL(name) name##_transform
 #include "transform.inc"
 #undef LOCAL
 

@@ -290,7 +290,7 @@ Q M3F(to_quat)(M3 m)
         for (i = 0; i < 3; ++i)
             for (j = 0; j < 3; ++j)
                 m.m[i][j] /= big;
-    return LOCAL(q_canonical_sign)(QF(normalize)(LOCAL(shepperd)(m)));
+    return LOCAL(q_canonical_sign)(LOCAL(q_normalize)(LOCAL(shepperd)(m)));
 }
 
 /*
@@ -336,7 +336,7 @@ Q M3F(to_quat_orthonormalize)(M3 m)
     /* A zero matrix gives K = 0: every vector is an eigenvector and the
      * solver returns e0, the identity, as documented. */
     q = QF(make)((R)v[0], (R)v[1], (R)v[2], (R)v[3]);
-    return LOCAL(q_canonical_sign)(QF(normalize)(q));
+    return LOCAL(q_canonical_sign)(LOCAL(q_normalize)(q));
 }
 
 lq_status M3F(to_quat_checked)(M3 m, R tol, Q *out)
@@ -411,7 +411,7 @@ Q QF(from_two_vectors)(V3 u, V3 v)
         (void)LOCAL(v3_unit)(LOCAL(v3_cross)(uu, e), &n);
         return QF(make)(RC(0.0), n.x, n.y, n.z);
     }
-    return QF(normalize)(QF(make)(hc, n.x * hs, n.y * hs, n.z * hs));
+    return LOCAL(q_normalize)(QF(make)(hc, n.x * hs, n.y * hs, n.z * hs));
 }
 
 /* ---- adapters ----------------------------------------------------------- */

@@ -11,7 +11,7 @@
 void QF(swing_twist)(Q q, V3 axis, Q *swing, Q *twist)
 {
     Q tw, sw;
-    R an = QF(norm)(QF(make)(RC(0.0), axis.x, axis.y, axis.z));
+    R an = LOCAL(q_norm)(QF(make)(RC(0.0), axis.x, axis.y, axis.z));
     if (an != an || an > R_MAX) {
         tw = LOCAL(q_nan)();
         sw = tw;

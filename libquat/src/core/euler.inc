@@ -208,7 +208,7 @@ static lq_status LOCAL(to_euler_impl)(Q q, lq_euler conv, R angles[3], int *gimb
         angles[0] = angles[1] = angles[2] = (R)NAN;
         return LQ_ERR_NOT_FINITE;
     }
-    n = QF(norm)(q);
+    n = LOCAL(q_norm)(q);
     if (n < R_MIN_NORMAL) {
         angles[0] = angles[1] = angles[2] = RC(0.0);
         return LQ_ERR_ZERO_NORM;

@@ -2,8 +2,24 @@
  * helpers.inc — small file-static helpers shared by the core modules,
  * compiled once per precision with each module (see real.h). Included at
  * the top of a module's body; static inline so that a module that does
- * not use one of them gets no warning and no copy.
+ * not use one of them gets no warning and no copy. Guarded per precision:
+ * the core is compiled as one translation unit (libquat/CMakeLists.txt),
+ * where every module includes this file.
  */
+#if (R_IS_FLOAT && !defined(LQ_HELPERS_FLOAT)) || (!R_IS_FLOAT && !defined(LQ_HELPERS_DOUBLE))
+#if R_IS_FLOAT
+#define LQ_HELPERS_FLOAT
+#else
+#define LQ_HELPERS_DOUBLE
+#endif
+
+/* fmax(a, b) (RFMAX) without the call into libm, which compilers keep on
+ * x86 because no instruction has fmax's rule for NaN: the larger of a and
+ * b, and the other one when one of them is NaN. */
+static inline R LOCAL(fmax)(R a, R b)
+{
+    return (a > b || b != b) ? a : b;
+}
 
 /* false for NaN and ±∞ */
 static inline int LOCAL(finite)(R x)
@@ -48,6 +64,28 @@ static inline Q LOCAL(q_canonical_sign)(Q q)
     return QF(make)(q.w + RC(0.0), q.x + RC(0.0), q.y + RC(0.0), q.z + RC(0.0));
 }
 
+/* |q| and q/|q| on their common path, where no square over- or
+ * underflows, and lq_quat?_norm / _normalize otherwise: the same operations
+ * as those functions, so the same results, but inlined where a module
+ * calls them per element (slerp calls them five times). */
+static inline R LOCAL(q_norm)(Q q)
+{
+    R n2 = q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
+    if (n2 >= R_MIN_NORMAL && n2 <= R_MAX)
+        return RSQRT(n2);
+    return QF(norm)(q);
+}
+
+static inline Q LOCAL(q_normalize)(Q q)
+{
+    R n2 = q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
+    if (n2 >= R_MIN_NORMAL && n2 <= R_MAX) {
+        R n = RSQRT(n2);
+        return QF(make)(q.w / n, q.x / n, q.y / n, q.z / n);
+    }
+    return QF(normalize)(q);
+}
+
 static inline V3 LOCAL(v3_make)(R x, R y, R z)
 {
     V3 v;
@@ -84,3 +122,5 @@ static inline R LOCAL(m3_ortho_error)(const M3 *m)
     }
     return err;
 }
+
+#endif /* once per precision */

@@ -3,6 +3,8 @@
  * compiled once per precision by interp.c. See real.h for the macro names.
  */
 
+#include "helpers.inc"
+
 /* sin(x)/x with sinc(0) = 1. Below x⁴ < ε the two-term series is exact to
  * rounding (the next term is x⁴/120); above it sin(x)/x is a correctly
  * rounded quotient of a faithfully rounded sine. */
@@ -24,7 +26,7 @@ static R LOCAL(mul_keep_zero)(R k, R x)
 /* |v| of the vector part, without overflow or underflow. */
 static R LOCAL(vec_norm)(Q q)
 {
-    return QF(norm)(QF(make)(RC(0.0), q.x, q.y, q.z));
+    return LOCAL(q_norm)(QF(make)(RC(0.0), q.x, q.y, q.z));
 }
 
 Q QF(exp)(Q q)
@@ -39,7 +41,7 @@ Q QF(exp)(Q q)
 Q QF(log)(Q q)
 {
     R vn = LOCAL(vec_norm)(q);
-    R lw = RLOG(QF(norm)(q));
+    R lw = RLOG(LOCAL(q_norm)(q));
     R k;
     if (vn == RC(0.0)) {
         /* Real q: the angle is 0 (w > 0), undefined axis at w < 0 (x is
@@ -90,26 +92,26 @@ Q QF(pow)(Q q, R t)
 /* q itself when |q|² is within 4ε of 1 (so unit input passes through bit
  * for bit and the endpoints can be exact), else q/|q| (identity for zero,
  * NaN for non-finite input). */
-static Q LOCAL(unitize)(Q q)
+static inline Q LOCAL(unitize)(Q q)
 {
     R n2 = QF(norm2)(q);
     if (RFABS(n2 - RC(1.0)) <= RC(4.0) * R_EPS)
         return q;
-    return QF(normalize)(q);
+    return LOCAL(q_normalize)(q);
 }
 
-static Q LOCAL(div)(Q q, R s)
+static inline Q LOCAL(div)(Q q, R s)
 {
     return QF(make)(q.w / s, q.x / s, q.y / s, q.z / s);
 }
 
 /* u − (u·v) v, renormalised: u made orthogonal to unit v. Zero when u
  * is parallel to v. */
-static Q LOCAL(orthogonalize)(Q u, Q v)
+static inline Q LOCAL(orthogonalize)(Q u, Q v)
 {
     R k = QF(dot)(u, v);
     Q r = QF(make)(u.w - k * v.w, u.x - k * v.x, u.y - k * v.y, u.z - k * v.z);
-    R rn = QF(norm)(r);
+    R rn = LOCAL(q_norm)(r);
     if (rn < R_MIN_NORMAL)
         return QF(make)(RC(0.0), RC(0.0), RC(0.0), RC(0.0));
     return LOCAL(div)(r, rn);
@@ -133,12 +135,12 @@ static Q LOCAL(orthogonalize)(Q u, Q v)
  * which keeps the angular speed right for nearly equal and nearly
  * antipodal inputs. The result is renormalised.
  */
-static Q LOCAL(arc)(Q a, Q b, R t)
+static inline Q LOCAL(arc)(Q a, Q b, R t)
 {
     Q s = QF(add)(a, b);
     Q d = QF(sub)(b, a);
-    R sn = QF(norm)(s);
-    R dn = QF(norm)(d);
+    R sn = LOCAL(q_norm)(s);
+    R dn = LOCAL(q_norm)(d);
     R omega = RC(2.0) * RATAN2(dn, sn);
     R phi = (t - RC(0.5)) * omega;
     R c = RCOS(phi), sp = RSIN(phi);
@@ -155,7 +157,7 @@ static Q LOCAL(arc)(Q a, Q b, R t)
         if (QF(norm2)(m) == RC(0.0))
             m = LOCAL(orthogonalize)(QF(mul)(a, QF(make)(RC(0.0), RC(1.0), RC(0.0), RC(0.0))), n);
     }
-    return QF(normalize)(QF(make)(c * m.w + sp * n.w, c * m.x + sp * n.x, c * m.y + sp * n.y,
+    return LOCAL(q_normalize)(QF(make)(c * m.w + sp * n.w, c * m.x + sp * n.x, c * m.y + sp * n.y,
                                   c * m.z + sp * n.z));
 }
 
@@ -189,10 +191,10 @@ Q QF(nlerp)(Q a, Q b, R t)
     if (QF(dot)(a, b) < RC(0.0))
         b = QF(neg)(b);
     if (t == RC(0.0))
-        return QF(normalize)(a);
+        return LOCAL(q_normalize)(a);
     if (t == RC(1.0))
-        return QF(normalize)(b);
-    return QF(normalize)(
+        return LOCAL(q_normalize)(b);
+    return LOCAL(q_normalize)(
         QF(make)(u * a.w + t * b.w, u * a.x + t * b.x, u * a.y + t * b.y, u * a.z + t * b.z));
 }
 
@@ -201,9 +203,9 @@ Q QF(nlerp)(Q a, Q b, R t)
  * parts (rounding noise) are dropped to keep s unit. */
 Q QF(squad_control)(Q prev, Q q, Q next)
 {
-    Q qn = QF(normalize)(q);
-    Q pn = QF(normalize)(prev);
-    Q nn = QF(normalize)(next);
+    Q qn = LOCAL(q_normalize)(q);
+    Q pn = LOCAL(q_normalize)(prev);
+    Q nn = LOCAL(q_normalize)(next);
     Q qi, lp, ln;
     if (QF(dot)(pn, qn) < RC(0.0))
         pn = QF(neg)(pn);

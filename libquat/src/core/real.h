@@ -68,7 +68,7 @@
 #  define RLOG logf
 #  define RHYPOT hypotf
 #  define RCOPYSIGN copysignf
-#  define RFMAX fmaxf
+#  define RFMAX(a, b) LOCAL(fmax)(a, b) /* helpers.inc */
 #  define RFLOOR floorf
 #  define R_EPS FLT_EPSILON
 #  define R_MIN_NORMAL FLT_MIN
@@ -95,7 +95,7 @@
 #  define RLOG log
 #  define RHYPOT hypot
 #  define RCOPYSIGN copysign
-#  define RFMAX fmax
+#  define RFMAX(a, b) LOCAL(fmax)(a, b) /* helpers.inc */
 #  define RFLOOR floor
 #  define R_EPS DBL_EPSILON
 #  define R_MIN_NORMAL DBL_MIN

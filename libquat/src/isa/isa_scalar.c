@@ -1,9 +1,7 @@
-/* isa_scalar.c — the scalar table. scalar_kernels.inc holds the loops
- * over the scalar core (lq_ks_*: the fallback entry of every SIMD table
- * for the ops it has no kernel for); the ops kernels.inc has a kernel for
- * run it over the width-1 lane shim, so their per-element body is inlined
- * rather than a call into the core per element. Bit-identical to the core
- * either way. Always compiled. */
+/* isa_scalar.c — the scalar table. The ops kernels.inc has an exact kernel
+ * for run it over the width-1 lane shim, so their per-element body is
+ * inlined; the others are the loops over the scalar core (lq_ks_*,
+ * scalar_loops.c). Bit-identical to the core either way. Always compiled. */
 #include "libquat/libquat.h"
 
 #include "kernels.h"
@@ -15,7 +13,6 @@
 #define LQ_PRECISION_FLOAT
 #include "real.h"
 #include "prec_bind.h"
-#include "scalar_kernels.inc"
 #include "lanes_bind.h"
 #include "kernels.inc"
 #undef LQ_PRECISION_FLOAT
@@ -23,7 +20,6 @@
 #define LQ_PRECISION_DOUBLE
 #include "real.h"
 #include "prec_bind.h"
-#include "scalar_kernels.inc"
 #include "lanes_bind.h"
 #include "kernels.inc"
 #undef LQ_PRECISION_DOUBLE
