@@ -444,6 +444,18 @@ static inline void LOCAL(k_qmul)(V aw, V ax, V ay, V az, V bw, V bx, V by, V bz,
 static void LOCAL(k_mul)(const R *a, size_t as, const R *b, size_t bs, R *o, size_t os, size_t n)
 {
     size_t i = 0;
+#ifdef VQREC
+    if (as == 4 && bs == 4 && os == 4) {
+        /* Packed: the shim multiplies whole records in their registers
+         * (VQREC at a time, each read before it is written), with no
+         * transposes; the same operations, so the same bits. */
+        for (; i + VW <= n; i += VW) {
+            size_t j;
+            for (j = i; j < i + VW; j += VQREC)
+                VOP(qmul_rec)(a + 4 * j, b + 4 * j, o + 4 * j);
+        }
+    }
+#endif
     for (; i + VW <= n; i += VW) {
         V aw, ax, ay, az, bw, bx, by, bz, rw, rx, ry, rz;
         VOP(ld4)(a + i * as, as, &aw, &ax, &ay, &az);

@@ -12,6 +12,7 @@
 
 #include <float.h>
 #include <immintrin.h>
+#include <limits.h>
 #include <stddef.h>
 
 typedef __m256 lqf_v;
@@ -226,6 +227,27 @@ static inline void lqd_st4(double *p, size_t s, lqd_v w, lqd_v x, lqd_v y, lqd_v
     lqd_st2x_(p + s, p + 3 * s, _mm256_unpackhi_pd(w, x));
     lqd_st2x_(p + 2, p + 2 * s + 2, _mm256_unpacklo_pd(y, z));
     lqd_st2x_(p + s + 2, p + 3 * s + 2, _mm256_unpackhi_pd(y, z));
+}
+
+/* Float Hamilton products of whole records, two quaternions per register
+ * (one per 128-bit lane), as lqf_qmul_rec in lanes_avx512.h. Double has
+ * none: one quaternion per register needs lane-crossing permutes and
+ * measured no faster than the transposes. */
+#define LQF_QREC 2
+static inline void lqf_qmul_rec(const float *a, const float *b, float *o)
+{
+    const __m256 s1 = _mm256_castsi256_ps(_mm256_setr_epi32(INT_MIN, 0, INT_MIN, 0, INT_MIN, 0, INT_MIN, 0));
+    const __m256 s2 = _mm256_castsi256_ps(_mm256_setr_epi32(INT_MIN, 0, 0, INT_MIN, INT_MIN, 0, 0, INT_MIN));
+    const __m256 s3 = _mm256_castsi256_ps(_mm256_setr_epi32(INT_MIN, INT_MIN, 0, 0, INT_MIN, INT_MIN, 0, 0));
+    const __m256 va = _mm256_loadu_ps(a), vb = _mm256_loadu_ps(b);
+    __m256 r = _mm256_mul_ps(_mm256_permute_ps(va, 0x00), vb);
+    r = _mm256_add_ps(r, _mm256_xor_ps(_mm256_mul_ps(_mm256_permute_ps(va, 0x55),
+                                                     _mm256_permute_ps(vb, _MM_SHUFFLE(2, 3, 0, 1))), s1));
+    r = _mm256_add_ps(r, _mm256_xor_ps(_mm256_mul_ps(_mm256_permute_ps(va, 0xAA),
+                                                     _mm256_permute_ps(vb, _MM_SHUFFLE(1, 0, 3, 2))), s2));
+    r = _mm256_add_ps(r, _mm256_xor_ps(_mm256_mul_ps(_mm256_permute_ps(va, 0xFF),
+                                                     _mm256_permute_ps(vb, _MM_SHUFFLE(0, 1, 2, 3))), s3));
+    _mm256_storeu_ps(o, r);
 }
 
 /* Alignment (bytes) st3_nt needs. */

@@ -9,6 +9,7 @@
 #undef VW
 #undef VOP
 #undef VNT_ALIGN
+#undef VQREC
 
 #if R_IS_FLOAT
 #  define V lqf_v
@@ -16,10 +17,16 @@
 #  define VW LQF_W
 #  define VOP(name) lqf_##name
 #  define VNT_ALIGN LQF_NT_ALIGN
+#  ifdef LQF_QREC
+#    define VQREC LQF_QREC
+#  endif
 #else
 #  define V lqd_v
 #  define M lqd_m
 #  define VW LQD_W
 #  define VOP(name) lqd_##name
 #  define VNT_ALIGN LQD_NT_ALIGN
+#  ifdef LQD_QREC
+#    define VQREC LQD_QREC
+#  endif
 #endif
