@@ -7,14 +7,16 @@
  * lq_quat?_mul, every scalar kernel calls a core function — and a call is
  * inlined only within one unit. Across units each call also passes and
  * returns its quaternion by value in two halves, which costs more than
- * the arithmetic. The modules stay separate files, each a valid unit of
- * its own; this file is what the build compiles (libquat/CMakeLists.txt).
+ * the arithmetic. The modules stay separate files; this one is what the
+ * build compiles (libquat/CMakeLists.txt), and the order below is only
+ * that of the headers' topics: each module declares what it uses through
+ * the public headers, and helpers.inc is guarded once per precision.
  *
  * The unit is compiled without the straight-line (SLP) vectoriser: it
  * packs the four components of a quaternion into one vector register,
  * and unpacking them again for a call or a scalar step goes through the
  * stack, where the load of a vector from narrower stores waits for them
- * to retire. Scalar code is faster here (slerp by half).
+ * to retire. Scalar code is faster here (slerp by half, measured).
  */
 #include "core/status.c"
 #include "core/version.c"

@@ -48,7 +48,9 @@
  * LQ_ISA_SCALAR runs the same kernels one element wide (inlined plain C)
  * or loops over the core. Every op has SIMD kernels in every SIMD ISA.
  * Speed: packed arrays (stride 0 or the element size) are transposed to
- * SoA with shuffles; other strides are gathered number by number.
+ * SoA with shuffles; other strides are gathered number by number. Packed
+ * products (lq_batch?_mul with every stride 4) under AVX-512, and in float
+ * under AVX2, multiply whole quaternions in their registers instead.
  * Rotating a large packed array (8 MiB of output or more) into a separate
  * one writes it with streaming stores, past the cache.
  *

@@ -8,7 +8,9 @@
  * of VW elements is loaded with the shim's shuffle transposes (ld3 for
  * packed vectors, ld4 for quaternions at any stride), or component by
  * component with its gather for other strides and plain loads for SoA,
- * computed lane-wise and stored back the same way; the n % VW tail runs
+ * computed lane-wise and stored back the same way (except packed
+ * quaternion products where the shim multiplies whole records, VQREC);
+ * the n % VW tail runs
  * as one more block on padded copies (k_tail_in). Rotating a large packed array into a separate
  * one streams its stores past the cache (LQ_NT_MIN_BYTES).
  *
