@@ -692,13 +692,14 @@ static void LOCAL(k_to_mat4)(const R *q, size_t qs, R *o, size_t os, size_t n)
 /* ---- 4×4 transforms of points and directions (lq_mat4?_transform_*) ---- */
 
 /* The scalar core's sums, left to right: m[r][0] x + m[r][1] y + m[r][2] z
- * (+ m[r][3] for points); a projective bottom row (tested once per call,
- * as the scalar function does per element) divides by its own sum. */
-static void LOCAL(k_transform_gen)(const M4 *t, const R *p, size_t ps, R *o, size_t os, size_t n, int points)
+ * (+ m[r][3] for points); a projective bottom row (proj: tested once per
+ * call, as the scalar function does per element) divides by its own sum.
+ * points and proj are constants at each call, so the loops over rows
+ * unroll and the matrix stays in registers. */
+static inline void LOCAL(k_transform_gen)(const M4 *t, const R *p, size_t ps, R *o, size_t os, size_t n, int points,
+                                          int proj)
 {
     size_t i = 0;
-    const int proj = points && !(t->m[3][0] == RC(0.0) && t->m[3][1] == RC(0.0) && t->m[3][2] == RC(0.0) &&
-                                 t->m[3][3] == RC(1.0));
     const int rows = proj ? 4 : 3;
     V m[4][4];
     int r, c;
@@ -721,23 +722,36 @@ static void LOCAL(k_transform_gen)(const M4 *t, const R *p, size_t ps, R *o, siz
         LOCAL(k_st3)(o + i * os, os, res[0], res[1], res[2]);
     }
     if (i < n && n >= VW && o != p) {
-        LOCAL(k_transform_gen)(t, p + (n - VW) * ps, ps, o + (n - VW) * os, os, VW, points);
+        LOCAL(k_transform_gen)(t, p + (n - VW) * ps, ps, o + (n - VW) * os, os, VW, points, proj);
     } else if (i < n) {
         R pb[3 * VW], ob[3 * VW];
         LOCAL(k_tail_in)(pb, p + i * ps, ps, 3, n - i);
-        LOCAL(k_transform_gen)(t, pb, 3, ob, 3, VW, points);
+        LOCAL(k_transform_gen)(t, pb, 3, ob, 3, VW, points, proj);
         LOCAL(k_tail_out)(o + i * os, os, 3, ob, n - i);
     }
 }
 
+static void LOCAL(k_transform_affine)(const M4 *t, const R *p, size_t ps, R *o, size_t os, size_t n)
+{
+    LOCAL(k_transform_gen)(t, p, ps, o, os, n, 1, 0);
+}
+
+static void LOCAL(k_transform_proj)(const M4 *t, const R *p, size_t ps, R *o, size_t os, size_t n)
+{
+    LOCAL(k_transform_gen)(t, p, ps, o, os, n, 1, 1);
+}
+
 static void LOCAL(k_transform_points)(const M4 *t, const R *p, size_t ps, R *o, size_t os, size_t n)
 {
-    LOCAL(k_transform_gen)(t, p, ps, o, os, n, 1);
+    if (t->m[3][0] == RC(0.0) && t->m[3][1] == RC(0.0) && t->m[3][2] == RC(0.0) && t->m[3][3] == RC(1.0))
+        LOCAL(k_transform_affine)(t, p, ps, o, os, n);
+    else
+        LOCAL(k_transform_proj)(t, p, ps, o, os, n);
 }
 
 static void LOCAL(k_transform_dirs)(const M4 *t, const R *p, size_t ps, R *o, size_t os, size_t n)
 {
-    LOCAL(k_transform_gen)(t, p, ps, o, os, n, 0);
+    LOCAL(k_transform_gen)(t, p, ps, o, os, n, 0, 0);
 }
 
 /* ---- matrix → quaternion, Shepperd's pivot per lane (lq_mat3?_to_quat) -- */
