@@ -231,6 +231,12 @@ static inline void LOCAL(k_st9)(R *p, V e[3][3])
 {
     R col[3][3 * VW];
     int c, b;
+    if (VW == 1) { /* one matrix: its numbers in place */
+        for (b = 0; b < 3; ++b)
+            for (c = 0; c < 3; ++c)
+                VOP(storeu)(p + 3 * b + c, e[b][c]);
+        return;
+    }
     for (c = 0; c < 3; ++c)
         VOP(st3)(col[c], e[0][c], e[1][c], e[2][c]);
     for (b = 0; b < 3; ++b)
@@ -243,6 +249,11 @@ static inline void LOCAL(k_ld9)(const R *p, V a[9])
 {
     R col[3][3 * VW];
     int c, b;
+    if (VW == 1) {
+        for (c = 0; c < 9; ++c)
+            a[c] = VOP(loadu)(p + c);
+        return;
+    }
     for (b = 0; b < 3; ++b) {
         V x, y, z;
         VOP(ld3)(p + 3 * VW * b, &x, &y, &z);
