@@ -514,15 +514,57 @@ static void LOCAL(k_mul_soa)(CS4 a, CS4 b, S4 o, size_t n)
 
 /* ---- conjugate, inverse, normalize ------------------------------------ */
 
+/* Packed quaternion arrays (rec: every quaternion stride 4) go through the
+ * shim's record order where it has one (VREC4: ld4r, st4r and loadr agree
+ * on an order of the block's elements over the lanes that is cheaper to
+ * transpose); other strides, and shims without one, in element order. Only
+ * kernels whose every input and output is per element use these, so the
+ * order of the lanes changes nothing but the transposes. */
+static inline void LOCAL(k_ld4o)(int rec, const R *p, size_t s, V *w, V *x, V *y, V *z)
+{
+#ifdef VREC4
+    if (rec) {
+        VOP(ld4r)(p, w, x, y, z);
+        return;
+    }
+#endif
+    (void)rec;
+    VOP(ld4)(p, s, w, x, y, z);
+}
+
+static inline void LOCAL(k_st4o)(int rec, R *p, size_t s, V w, V x, V y, V z)
+{
+#ifdef VREC4
+    if (rec) {
+        VOP(st4r)(p, w, x, y, z);
+        return;
+    }
+#endif
+    (void)rec;
+    VOP(st4)(p, s, w, x, y, z);
+}
+
+/* One number per element (t), in the order k_ld4o gives the block. */
+static inline V LOCAL(k_ldo)(int rec, const R *p)
+{
+#ifdef VREC4
+    if (rec)
+        return VOP(loadr)(p);
+#endif
+    (void)rec;
+    return VOP(loadu)(p);
+}
+
 static void LOCAL(k_conj)(const R *q, size_t qs, R *o, size_t os, size_t n)
 {
     size_t i = 0;
+    const int rec = qs == 4 && os == 4;
     for (; i + VW <= n; i += VW) {
         const R *p = q + i * qs;
         R *d = o + i * os;
         V w, x, y, z;
-        VOP(ld4)(p, qs, &w, &x, &y, &z);
-        VOP(st4)(d, os, w, VOP(neg)(x), VOP(neg)(y), VOP(neg)(z));
+        LOCAL(k_ld4o)(rec, p, qs, &w, &x, &y, &z);
+        LOCAL(k_st4o)(rec, d, os, w, VOP(neg)(x), VOP(neg)(y), VOP(neg)(z));
     }
     if (i < n && n >= VW && o != q) {
         LOCAL(k_conj)(q + (n - VW) * qs, qs, o + (n - VW) * os, os, VW);
@@ -537,12 +579,13 @@ static void LOCAL(k_conj)(const R *q, size_t qs, R *o, size_t os, size_t n)
 static void LOCAL(k_inverse)(const R *q, size_t qs, R *o, size_t os, size_t n)
 {
     size_t i = 0;
+    const int rec = qs == 4 && os == 4;
     for (; i + VW <= n; i += VW) {
         const R *p = q + i * qs;
         R *d = o + i * os;
         V w, x, y, z, n2;
         M ok;
-        VOP(ld4)(p, qs, &w, &x, &y, &z);
+        LOCAL(k_ld4o)(rec, p, qs, &w, &x, &y, &z);
         n2 = LOCAL(k_norm2)(w, x, y, z, &ok);
         if (VOP(bits)(ok) != KFULL) {
             size_t j;
@@ -550,8 +593,8 @@ static void LOCAL(k_inverse)(const R *q, size_t qs, R *o, size_t os, size_t n)
                 LOCAL(st_q)(o + j * os, QF(inverse)(LOCAL(ld_q)(q + j * qs)));
             continue;
         }
-        VOP(st4)(d, os, VOP(div)(w, n2), VOP(div)(VOP(neg)(x), n2), VOP(div)(VOP(neg)(y), n2),
-                 VOP(div)(VOP(neg)(z), n2));
+        LOCAL(k_st4o)(rec, d, os, VOP(div)(w, n2), VOP(div)(VOP(neg)(x), n2), VOP(div)(VOP(neg)(y), n2),
+                      VOP(div)(VOP(neg)(z), n2));
     }
     if (i < n && n >= VW && o != q) {
         LOCAL(k_inverse)(q + (n - VW) * qs, qs, o + (n - VW) * os, os, VW);
@@ -565,23 +608,24 @@ static void LOCAL(k_inverse)(const R *q, size_t qs, R *o, size_t os, size_t n)
 
 /* Lane-wise q / sqrt(|q|²) into d; returns 0 (nothing written) when a
  * lane needs the scalar core's scaled or degenerate branch. */
-static inline int LOCAL(k_normalize_block)(V w, V x, V y, V z, R *d, size_t os)
+static inline int LOCAL(k_normalize_block)(int rec, V w, V x, V y, V z, R *d, size_t os)
 {
     M ok;
     V nrm = VOP(sqrt)(LOCAL(k_norm2)(w, x, y, z, &ok));
     if (VOP(bits)(ok) != KFULL)
         return 0;
-    VOP(st4)(d, os, VOP(div)(w, nrm), VOP(div)(x, nrm), VOP(div)(y, nrm), VOP(div)(z, nrm));
+    LOCAL(k_st4o)(rec, d, os, VOP(div)(w, nrm), VOP(div)(x, nrm), VOP(div)(y, nrm), VOP(div)(z, nrm));
     return 1;
 }
 
 static void LOCAL(k_normalize)(const R *q, size_t qs, R *o, size_t os, size_t n)
 {
     size_t i = 0;
+    const int rec = qs == 4 && os == 4;
     for (; i + VW <= n; i += VW) {
         V w, x, y, z;
-        VOP(ld4)(q + i * qs, qs, &w, &x, &y, &z);
-        if (!LOCAL(k_normalize_block)(w, x, y, z, o + i * os, os)) {
+        LOCAL(k_ld4o)(rec, q + i * qs, qs, &w, &x, &y, &z);
+        if (!LOCAL(k_normalize_block)(rec, w, x, y, z, o + i * os, os)) {
             size_t j;
             for (j = i; j < i + VW; ++j)
                 LOCAL(st_q)(o + j * os, QF(normalize)(LOCAL(ld_q)(q + j * qs)));
@@ -603,10 +647,11 @@ static void LOCAL(k_nlerp)(const R *a, size_t as, const R *b, size_t bs, const R
 {
     size_t i = 0;
     const V zero = VOP(set1)(RC(0.0)), one = VOP(set1)(RC(1.0));
+    const int rec = as == 4 && bs == 4 && os == 4;
     for (; i + VW <= n; i += VW) {
-        V aw, ax, ay, az, bw, bx, by, bz, tt = VOP(loadu)(t + i);
-        VOP(ld4)(a + i * as, as, &aw, &ax, &ay, &az);
-        VOP(ld4)(b + i * bs, bs, &bw, &bx, &by, &bz);
+        V aw, ax, ay, az, bw, bx, by, bz, tt = LOCAL(k_ldo)(rec, t + i);
+        LOCAL(k_ld4o)(rec, a + i * as, as, &aw, &ax, &ay, &az);
+        LOCAL(k_ld4o)(rec, b + i * bs, bs, &bw, &bx, &by, &bz);
         /* The hemisphere test rounds exactly as lq_quat?_dot does, so a dot
          * product near zero picks the same sign as the scalar core. */
         V dot = KADD(KADD(KADD(KMUL(aw, bw), KMUL(ax, bx)), KMUL(ay, by)), KMUL(az, bz));
@@ -618,7 +663,7 @@ static void LOCAL(k_nlerp)(const R *a, size_t as, const R *b, size_t bs, const R
         by = VOP(sel)(flip, VOP(neg)(by), by);
         bz = VOP(sel)(flip, VOP(neg)(bz), bz);
         if (VOP(bits)(endpoint) != 0 ||
-            !LOCAL(k_normalize_block)(KADD(KMUL(u, aw), KMUL(tt, bw)), KADD(KMUL(u, ax), KMUL(tt, bx)),
+            !LOCAL(k_normalize_block)(rec, KADD(KMUL(u, aw), KMUL(tt, bw)), KADD(KMUL(u, ax), KMUL(tt, bx)),
                                       KADD(KMUL(u, ay), KMUL(tt, by)), KADD(KMUL(u, az), KMUL(tt, bz)),
                                       o + i * os, os)) {
             size_t j;
@@ -1045,12 +1090,13 @@ static inline void LOCAL(k_slerp_gen)(const R *a, size_t as, const R *b, size_t 
     size_t i = 0;
     const V zero = VOP(set1)(RC(0.0)), one = VOP(set1)(RC(1.0)), half = VOP(set1)(RC(0.5));
     const V phi_max = VOP(set1)(RC(8192.0));
+    const int rec = as == 4 && bs == 4 && os == 4;
     for (; i + VW <= n; i += VW) {
-        V aw, ax, ay, az, bw, bx, by, bz, tt = VOP(loadu)(t + i);
+        V aw, ax, ay, az, bw, bx, by, bz, tt = LOCAL(k_ldo)(rec, t + i);
         V sw, sx, sy, sz, dw, dx, dy, dz, sn2, dn2, sn, dn, omega, phi, sp, cp, rs, rd, k, rn2, rr, rw, rx, ry, rz;
         M ok, ok2, flip, at0, at1, arc_ok;
-        VOP(ld4)(a + i * as, as, &aw, &ax, &ay, &az);
-        VOP(ld4)(b + i * bs, bs, &bw, &bx, &by, &bz);
+        LOCAL(k_ld4o)(rec, a + i * as, as, &aw, &ax, &ay, &az);
+        LOCAL(k_ld4o)(rec, b + i * bs, bs, &bw, &bx, &by, &bz);
         LOCAL(k_unitize)(&aw, &ax, &ay, &az, &ok);
         LOCAL(k_unitize)(&bw, &bx, &by, &bz, &ok2);
         ok = VOP(mand)(ok, ok2);
@@ -1102,7 +1148,7 @@ static inline void LOCAL(k_slerp_gen)(const R *a, size_t as, const R *b, size_t 
         rx = VOP(sel)(at0, ax, VOP(sel)(at1, bx, KMUL(rx, rr)));
         ry = VOP(sel)(at0, ay, VOP(sel)(at1, by, KMUL(ry, rr)));
         rz = VOP(sel)(at0, az, VOP(sel)(at1, bz, KMUL(rz, rr)));
-        VOP(st4)(o + i * os, os, rw, rx, ry, rz);
+        LOCAL(k_st4o)(rec, o + i * os, os, rw, rx, ry, rz);
     }
     if (i < n && n >= VW && o != a && o != b) {
         LOCAL(k_slerp_gen)(a + (n - VW) * as, as, b + (n - VW) * bs, bs, t + (n - VW), o + (n - VW) * os, os, VW, shortest);

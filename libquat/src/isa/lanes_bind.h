@@ -10,6 +10,7 @@
 #undef VOP
 #undef VNT_ALIGN
 #undef VQREC
+#undef VREC4
 
 #if R_IS_FLOAT
 #  define V lqf_v
@@ -20,6 +21,9 @@
 #  ifdef LQF_QREC
 #    define VQREC LQF_QREC
 #  endif
+#  ifdef LQF_REC4
+#    define VREC4 1
+#  endif
 #else
 #  define V lqd_v
 #  define M lqd_m
@@ -28,5 +32,8 @@
 #  define VNT_ALIGN LQD_NT_ALIGN
 #  ifdef LQD_QREC
 #    define VQREC LQD_QREC
+#  endif
+#  ifdef LQD_REC4
+#    define VREC4 1
 #  endif
 #endif
