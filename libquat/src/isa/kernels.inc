@@ -402,6 +402,18 @@ static void LOCAL(k_rotate_soa)(Q q, CS3 v, S3 o, size_t n)
 static void LOCAL(k_rotate_each)(const R *q, size_t qs, const R *v, size_t vs, R *o, size_t os, size_t n)
 {
     size_t i = 0;
+#ifdef VREC3
+    if (qs == 4 && vs == 3 && os == 3) {
+        /* Packed: all three arrays in the shim's record order (k_ld4o). */
+        for (; i + VW <= n; i += VW) {
+            V w, ux, uy, uz, x, y, z, rx, ry, rz;
+            VOP(ld4r)(q + 4 * i, &w, &ux, &uy, &uz);
+            VOP(ld3r)(v + 3 * i, &x, &y, &z);
+            LOCAL(k_rot)(w, ux, uy, uz, x, y, z, &rx, &ry, &rz);
+            VOP(st3r)(o + 3 * i, rx, ry, rz);
+        }
+    }
+#endif
     for (; i + VW <= n; i += VW) {
         V w, ux, uy, uz, x, y, z, rx, ry, rz;
         VOP(ld4)(q + i * qs, qs, &w, &ux, &uy, &uz);

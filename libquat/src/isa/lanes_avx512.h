@@ -376,6 +376,29 @@ static inline void lqf_st4r(float *p, lqf_v w, lqf_v x, lqf_v y, lqf_v z)
     _mm512_storeu_ps(p + 32, _mm512_castpd_ps(_mm512_unpacklo_pd(t1, t3)));
     _mm512_storeu_ps(p + 48, _mm512_castpd_ps(_mm512_unpackhi_pd(t1, t3)));
 }
+/* Packed 3-vectors in the same record order (lane 4L + j: element
+ * 4j + L), for kernels that mix them with ld4r (rotate_each): the same
+ * permutes as ld3 / st3, with the lanes' index vectors reordered. */
+#define LQF_REC3 1
+static inline void lqf_ld3r(const float *p, lqf_v *x, lqf_v *y, lqf_v *z)
+{
+    const lqf_v a = _mm512_loadu_ps(p), b = _mm512_loadu_ps(p + 16), c = _mm512_loadu_ps(p + 32);
+    const __m512i ix = _mm512_setr_epi32(0, 12, 24, 36, 3, 15, 27, 39, 6, 18, 30, 42, 9, 21, 33, 45);
+    const __m512i iy = _mm512_setr_epi32(1, 13, 25, 37, 4, 16, 28, 40, 7, 19, 31, 43, 10, 22, 34, 46);
+    const __m512i iz = _mm512_setr_epi32(2, 14, 26, 38, 5, 17, 29, 41, 8, 20, 32, 44, 11, 23, 35, 47);
+    *x = _mm512_mask_permutexvar_ps(_mm512_permutex2var_ps(a, ix, b), 0xC888, ix, c);
+    *y = _mm512_mask_permutexvar_ps(_mm512_permutex2var_ps(a, iy, b), 0xC888, iy, c);
+    *z = _mm512_mask_permutexvar_ps(_mm512_permutex2var_ps(a, iz, b), 0xCC88, iz, c);
+}
+static inline void lqf_st3r(float *p, lqf_v x, lqf_v y, lqf_v z)
+{
+    const __m512i i0 = _mm512_setr_epi32(0, 16, 0, 4, 20, 4, 8, 24, 8, 12, 28, 12, 1, 17, 1, 5);
+    const __m512i i1 = _mm512_setr_epi32(21, 5, 9, 25, 9, 13, 29, 13, 2, 18, 2, 6, 22, 6, 10, 26);
+    const __m512i i2 = _mm512_setr_epi32(10, 14, 30, 14, 3, 19, 3, 7, 23, 7, 11, 27, 11, 15, 31, 15);
+    _mm512_storeu_ps(p, _mm512_mask_permutexvar_ps(_mm512_permutex2var_ps(x, i0, y), 0x4924, i0, z));
+    _mm512_storeu_ps(p + 16, _mm512_mask_permutexvar_ps(_mm512_permutex2var_ps(x, i1, y), 0x2492, i1, z));
+    _mm512_storeu_ps(p + 32, _mm512_mask_permutexvar_ps(_mm512_permutex2var_ps(x, i2, y), 0x9249, i2, z));
+}
 /* One number per element (nlerp's t) into record order. */
 static inline lqf_v lqf_loadr(const float *p)
 {

@@ -11,6 +11,7 @@
 #undef VNT_ALIGN
 #undef VQREC
 #undef VREC4
+#undef VREC3
 
 #if R_IS_FLOAT
 #  define V lqf_v
@@ -23,6 +24,9 @@
 #  endif
 #  ifdef LQF_REC4
 #    define VREC4 1
+#  endif
+#  ifdef LQF_REC3
+#    define VREC3 1
 #  endif
 #else
 #  define V lqd_v
