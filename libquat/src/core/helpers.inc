@@ -3,8 +3,8 @@
  * compiled once per precision with each module (see real.h). Included at
  * the top of a module's body; static inline so that a module that does
  * not use one of them gets no warning and no copy. Guarded per precision:
- * the core is compiled as one translation unit (libquat/CMakeLists.txt),
- * where every module includes this file.
+ * the core is compiled as one translation unit (src/scalar_unit.c), where
+ * every module includes this file.
  */
 #if (R_IS_FLOAT && !defined(LQ_HELPERS_FLOAT)) || (!R_IS_FLOAT && !defined(LQ_HELPERS_DOUBLE))
 #if R_IS_FLOAT
