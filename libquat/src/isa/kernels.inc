@@ -8,9 +8,9 @@
  * of VW elements is loaded with the shim's shuffle transposes (ld3 for
  * packed vectors, ld4 for quaternions at any stride), or component by
  * component with its gather for other strides and plain loads for SoA,
- * computed lane-wise and stored back the same way (except packed
- * quaternion products where the shim multiplies whole records, VQREC);
- * the n % VW tail runs
+ * computed lane-wise and stored back the same way (packed arrays may
+ * instead use the shim's record order, k_ld4o, or its products of whole
+ * records, VQREC); the n % VW tail runs
  * as one more block on padded copies (k_tail_in). Rotating a large packed array into a separate
  * one streams its stores past the cache (LQ_NT_MIN_BYTES).
  *
@@ -473,7 +473,8 @@ static void LOCAL(k_mul)(const R *a, size_t as, const R *b, size_t bs, R *o, siz
     if (as == 4 && bs == 4 && os == 4) {
         /* Packed: the shim multiplies whole records in their registers
          * (VQREC at a time, each read before it is written), with no
-         * transposes; the same operations, so the same bits. */
+         * transposes; the same operations, so the same bits. Whole
+         * blocks, so that the tail below is the usual one. */
         for (; i + VW <= n; i += VW) {
             size_t j;
             for (j = i; j < i + VW; j += VQREC)

@@ -350,7 +350,8 @@ static inline void lqd_st4(double *p, size_t s, lqd_v w, lqd_v x, lqd_v y, lqd_v
     }
 }
 /* Packed quaternions (stride 4) in record order: the 4×4 transpose within
- * each 128-bit lane of the four registers, in-lane shuffles only. Lane
+ * each 128-bit lane of the four registers (lqf_tr4_), in-lane shuffles
+ * only. Lane
  * 4L + j then holds element 4j + L of the block (L, j in 0…3), not
  * element 4L + j; ld4r, st4r and loadr agree on that order, and the
  * kernels that use them (kernels.inc, k_ld4o) have every input and
@@ -358,23 +359,17 @@ static inline void lqd_st4(double *p, size_t s, lqd_v w, lqd_v x, lqd_v y, lqd_v
 #define LQF_REC4 1
 static inline void lqf_ld4r(const float *p, lqf_v *w, lqf_v *x, lqf_v *y, lqf_v *z)
 {
-    const __m512 r0 = _mm512_loadu_ps(p), r1 = _mm512_loadu_ps(p + 16);
-    const __m512 r2 = _mm512_loadu_ps(p + 32), r3 = _mm512_loadu_ps(p + 48);
-    const __m512d t0 = _mm512_castps_pd(_mm512_unpacklo_ps(r0, r1)), t1 = _mm512_castps_pd(_mm512_unpackhi_ps(r0, r1));
-    const __m512d t2 = _mm512_castps_pd(_mm512_unpacklo_ps(r2, r3)), t3 = _mm512_castps_pd(_mm512_unpackhi_ps(r2, r3));
-    *w = _mm512_castpd_ps(_mm512_unpacklo_pd(t0, t2));
-    *x = _mm512_castpd_ps(_mm512_unpackhi_pd(t0, t2));
-    *y = _mm512_castpd_ps(_mm512_unpacklo_pd(t1, t3));
-    *z = _mm512_castpd_ps(_mm512_unpackhi_pd(t1, t3));
+    lqf_tr4_(_mm512_loadu_ps(p), _mm512_loadu_ps(p + 16), _mm512_loadu_ps(p + 32), _mm512_loadu_ps(p + 48), w, x, y,
+             z);
 }
 static inline void lqf_st4r(float *p, lqf_v w, lqf_v x, lqf_v y, lqf_v z)
 {
-    const __m512d t0 = _mm512_castps_pd(_mm512_unpacklo_ps(w, x)), t1 = _mm512_castps_pd(_mm512_unpackhi_ps(w, x));
-    const __m512d t2 = _mm512_castps_pd(_mm512_unpacklo_ps(y, z)), t3 = _mm512_castps_pd(_mm512_unpackhi_ps(y, z));
-    _mm512_storeu_ps(p, _mm512_castpd_ps(_mm512_unpacklo_pd(t0, t2)));
-    _mm512_storeu_ps(p + 16, _mm512_castpd_ps(_mm512_unpackhi_pd(t0, t2)));
-    _mm512_storeu_ps(p + 32, _mm512_castpd_ps(_mm512_unpacklo_pd(t1, t3)));
-    _mm512_storeu_ps(p + 48, _mm512_castpd_ps(_mm512_unpackhi_pd(t1, t3)));
+    lqf_v r0, r1, r2, r3;
+    lqf_tr4_(w, x, y, z, &r0, &r1, &r2, &r3);
+    _mm512_storeu_ps(p, r0);
+    _mm512_storeu_ps(p + 16, r1);
+    _mm512_storeu_ps(p + 32, r2);
+    _mm512_storeu_ps(p + 48, r3);
 }
 /* Packed 3-vectors in the same record order (lane 4L + j: element
  * 4j + L), for kernels that mix them with ld4r (rotate_each): the same
