@@ -220,23 +220,21 @@ static inline V LOCAL(k_norm2)(V w, V x, V y, V z, M *in_range)
     return n2;
 }
 
+#ifdef VM9
 /* VW packed 3×3 matrices (9 numbers each, row-major) from / to SoA
  * registers, by the shim's 3-record transposes twice: the block's 3·VW
  * rows are 3-number records, row j of matrix k the record 3k + j, and the
  * sequence of the records' first numbers is the 3-record interleave of
  * column 0 (m[0][0], m[1][0], m[2][0] of each matrix), and so on. Six
  * ld3/st3 and a 3·3·VW-number buffer instead of 4-number records at
- * stride 9 and a gather or scatter for the ninth number. */
+ * stride 9 and a gather or scatter for the ninth number: faster only where
+ * the shim's 3-record transposes are a few whole-register permutes
+ * (VM9: AVX-512's two-source permutes, NEON's ld3/st3). Under SSE2, AVX2
+ * and one lane wide the 4-number route measured 30–40 % faster. */
 static inline void LOCAL(k_st9)(R *p, V e[3][3])
 {
     R col[3][3 * VW];
     int c, b;
-    if (VW == 1) { /* one matrix: its numbers in place */
-        for (b = 0; b < 3; ++b)
-            for (c = 0; c < 3; ++c)
-                VOP(storeu)(p + 3 * b + c, e[b][c]);
-        return;
-    }
     for (c = 0; c < 3; ++c)
         VOP(st3)(col[c], e[0][c], e[1][c], e[2][c]);
     for (b = 0; b < 3; ++b)
@@ -249,11 +247,6 @@ static inline void LOCAL(k_ld9)(const R *p, V a[9])
 {
     R col[3][3 * VW];
     int c, b;
-    if (VW == 1) {
-        for (c = 0; c < 9; ++c)
-            a[c] = VOP(loadu)(p + c);
-        return;
-    }
     for (b = 0; b < 3; ++b) {
         V x, y, z;
         VOP(ld3)(p + 3 * VW * b, &x, &y, &z);
@@ -264,6 +257,8 @@ static inline void LOCAL(k_ld9)(const R *p, V a[9])
     for (c = 0; c < 3; ++c)
         VOP(ld3)(col[c], &a[c], &a[3 + c], &a[6 + c]);
 }
+
+#endif /* VM9 */
 
 /* The rotation matrix of (w, x, y, z), lane-wise, in the core's main
  * branch of lq_quat?_to_mat3: s = 2/|q|², the products (s·a)·b in its
@@ -723,9 +718,12 @@ static void LOCAL(k_to_mat_gen)(const R *q, size_t qs, R *o, size_t os, size_t n
         /* Numbers 0..3 and 4..7 of each matrix as 4-number records (the
          * shim's transpose at stride os), number 8 by itself; to_mat4's
          * rows are 4-number records. */
+#ifdef VM9
         if (dim == 3 && os == 9) {
             LOCAL(k_st9)(m, e);
-        } else if (dim == 3) {
+        } else
+#endif
+        if (dim == 3) {
             VOP(scatter)(m + 8, os, e[2][2]);
             VOP(st4)(m, os, e[0][0], e[0][1], e[0][2], e[1][0]);
             VOP(st4)(m + 4, os, e[1][1], e[1][2], e[2][0], e[2][1]);
@@ -858,9 +856,12 @@ static void LOCAL(k_mat3_to_quat)(const R *mp, size_t ms, R *o, size_t os, size_
         V a[9], c1, c2, c3, ck, r, d, hr, swx, swy, swz, sxy, sxz, syz, w, x, y, z, nrm;
         M ok, p1, p2, p3;
         int e;
+#ifdef VM9
         if (ms == 9) {
             LOCAL(k_ld9)(p, a);
-        } else {
+        } else
+#endif
+        {
             VOP(ld4)(p, ms, &a[0], &a[1], &a[2], &a[3]);
             VOP(ld4)(p + 4, ms, &a[4], &a[5], &a[6], &a[7]);
             a[8] = VOP(gather)(p + 8, ms);

@@ -443,6 +443,12 @@ static inline void lqd_qmul_rec(const double *a, const double *b, double *o)
     _mm512_storeu_pd(o, r);
 }
 
+/* Packed 3×3 matrices through ld3 / st3 (kernels.inc, k_st9 / k_ld9):
+ * two-source permutes make those cheaper here than 4-number records at
+ * stride 9. */
+#define LQF_M9 1
+#define LQD_M9 1
+
 /* Alignment (bytes) st3_nt needs. */
 #define LQF_NT_ALIGN 64
 #define LQD_NT_ALIGN 64

@@ -12,6 +12,7 @@
 #undef VQREC
 #undef VREC4
 #undef VREC3
+#undef VM9
 
 #if R_IS_FLOAT
 #  define V lqf_v
@@ -28,6 +29,9 @@
 #  ifdef LQF_REC3
 #    define VREC3 1
 #  endif
+#  ifdef LQF_M9
+#    define VM9 1
+#  endif
 #else
 #  define V lqd_v
 #  define M lqd_m
@@ -39,5 +43,8 @@
 #  endif
 #  ifdef LQD_REC4
 #    define VREC4 1
+#  endif
+#  ifdef LQD_M9
+#    define VM9 1
 #  endif
 #endif

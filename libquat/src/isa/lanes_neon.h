@@ -210,6 +210,10 @@ static inline void lqd_st4(double *p, size_t s, lqd_v w, lqd_v x, lqd_v y, lqd_v
 static inline void lqf_fence(void) {}
 static inline void lqd_fence(void) {}
 
+/* Packed 3×3 matrices through vld3 / vst3 (kernels.inc, k_st9 / k_ld9). */
+#define LQF_M9 1
+#define LQD_M9 1
+
 #define LQF_NT_ALIGN 16
 #define LQD_NT_ALIGN 16
 
