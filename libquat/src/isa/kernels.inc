@@ -451,78 +451,8 @@ static void LOCAL(k_rotate_each_soa)(CS4 q, CS3 v, S3 o, size_t n)
     }
 }
 
-/* ---- Hamilton product, in lq_quat?_mul's order ------------------------- */
-
-static inline void LOCAL(k_qmul)(V aw, V ax, V ay, V az, V bw, V bx, V by, V bz, V *rw, V *rx, V *ry, V *rz)
-{
-    *rw = KSUB_(KSUB_(KSUB_(KMUL(aw, bw), KMUL(ax, bx)), KMUL(ay, by)), KMUL(az, bz));
-    *rx = KSUB_(KADD(KADD(KMUL(aw, bx), KMUL(ax, bw)), KMUL(ay, bz)), KMUL(az, by));
-    *ry = KADD(KADD(KSUB_(KMUL(aw, by), KMUL(ax, bz)), KMUL(ay, bw)), KMUL(az, bx));
-    *rz = KADD(KSUB_(KADD(KMUL(aw, bz), KMUL(ax, by)), KMUL(ay, bx)), KMUL(az, bw));
-}
-
-static void LOCAL(k_mul)(const R *a, size_t as, const R *b, size_t bs, R *o, size_t os, size_t n)
-{
-    size_t i = 0;
-#ifdef VQREC
-    if (as == 4 && bs == 4 && os == 4) {
-        /* Packed: the shim multiplies whole records in their registers
-         * (VQREC at a time, each read before it is written), with no
-         * transposes; the same operations, so the same bits. Whole
-         * blocks, so that the tail below is the usual one. */
-        for (; i + VW <= n; i += VW) {
-            size_t j;
-            for (j = i; j < i + VW; j += VQREC)
-                VOP(qmul_rec)(a + 4 * j, b + 4 * j, o + 4 * j);
-        }
-    }
-#endif
-    for (; i + VW <= n; i += VW) {
-        V aw, ax, ay, az, bw, bx, by, bz, rw, rx, ry, rz;
-        VOP(ld4)(a + i * as, as, &aw, &ax, &ay, &az);
-        VOP(ld4)(b + i * bs, bs, &bw, &bx, &by, &bz);
-        LOCAL(k_qmul)(aw, ax, ay, az, bw, bx, by, bz, &rw, &rx, &ry, &rz);
-        VOP(st4)(o + i * os, os, rw, rx, ry, rz);
-    }
-    if (i < n && n >= VW && o != a && o != b) {
-        LOCAL(k_mul)(a + (n - VW) * as, as, b + (n - VW) * bs, bs, o + (n - VW) * os, os, VW);
-    } else if (i < n) {
-        R ab[4 * VW], bb[4 * VW], ob[4 * VW];
-        LOCAL(k_tail_in)(ab, a + i * as, as, 4, n - i);
-        LOCAL(k_tail_in)(bb, b + i * bs, bs, 4, n - i);
-        LOCAL(k_mul)(ab, 4, bb, 4, ob, 4, VW);
-        LOCAL(k_tail_out)(o + i * os, os, 4, ob, n - i);
-    }
-}
-
-static void LOCAL(k_mul_soa)(CS4 a, CS4 b, S4 o, size_t n)
-{
-    size_t i = 0;
-    for (; i + VW <= n; i += VW) {
-        V rw, rx, ry, rz;
-        LOCAL(k_qmul)(VOP(loadu)(a.w + i), VOP(loadu)(a.x + i), VOP(loadu)(a.y + i), VOP(loadu)(a.z + i),
-                      VOP(loadu)(b.w + i), VOP(loadu)(b.x + i), VOP(loadu)(b.y + i), VOP(loadu)(b.z + i), &rw, &rx,
-                      &ry, &rz);
-        VOP(storeu)(o.w + i, rw);
-        VOP(storeu)(o.x + i, rx);
-        VOP(storeu)(o.y + i, ry);
-        VOP(storeu)(o.z + i, rz);
-    }
-    if (i < n && n >= VW &&
-        LOCAL(k_soa_apart)((R *const[]){o.w, o.x, o.y, o.z}, 4,
-                           (const R *const[]){a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z}, 8)) {
-        LOCAL(k_mul_soa)(LOCAL(k_cs4_at)(a, n - VW), LOCAL(k_cs4_at)(b, n - VW), LOCAL(k_s4_at)(o, n - VW), VW);
-    } else if (i < n) {
-        R ab[4][VW], bb[4][VW], ob[4][VW];
-        LOCAL(k_mul_soa)(LOCAL(k_cs4_tail)(a, i, n - i, ab), LOCAL(k_cs4_tail)(b, i, n - i, bb), LOCAL(k_s4_buf)(ob),
-                         VW);
-        LOCAL(k_s4_tail_out)(o, i, n - i, ob);
-    }
-}
-
-/* ---- conjugate, inverse, normalize ------------------------------------ */
-
-/* Packed quaternion arrays (rec: every quaternion stride 4) go through the
+/* ---- the record order of packed quaternions ----------------------------
+ * Packed quaternion arrays (rec: every quaternion stride 4) go through the
  * shim's record order where it has one (VREC4: ld4r, st4r and loadr agree
  * on an order of the block's elements over the lanes that is cheaper to
  * transpose); other strides, and shims without one, in element order. Only
@@ -562,6 +492,82 @@ static inline V LOCAL(k_ldo)(int rec, const R *p)
     (void)rec;
     return VOP(loadu)(p);
 }
+
+/* ---- Hamilton product, in lq_quat?_mul's order ------------------------- */
+
+static inline void LOCAL(k_qmul)(V aw, V ax, V ay, V az, V bw, V bx, V by, V bz, V *rw, V *rx, V *ry, V *rz)
+{
+    *rw = KSUB_(KSUB_(KSUB_(KMUL(aw, bw), KMUL(ax, bx)), KMUL(ay, by)), KMUL(az, bz));
+    *rx = KSUB_(KADD(KADD(KMUL(aw, bx), KMUL(ax, bw)), KMUL(ay, bz)), KMUL(az, by));
+    *ry = KADD(KADD(KSUB_(KMUL(aw, by), KMUL(ax, bz)), KMUL(ay, bw)), KMUL(az, bx));
+    *rz = KADD(KSUB_(KADD(KMUL(aw, bz), KMUL(ax, by)), KMUL(ay, bx)), KMUL(az, bw));
+}
+
+static void LOCAL(k_mul)(const R *a, size_t as, const R *b, size_t bs, R *o, size_t os, size_t n)
+{
+    size_t i = 0;
+    const int rec = as == 4 && bs == 4 && os == 4;
+#ifdef VQREC
+    if (rec) {
+        /* Packed, where the shim has no record order: it multiplies whole
+         * records in their registers (VQREC at a time, each read before
+         * it is written), with no transposes; the same operations, so the
+         * same bits. Whole blocks, so that the tail below is the usual
+         * one. */
+        for (; i + VW <= n; i += VW) {
+            size_t j;
+            for (j = i; j < i + VW; j += VQREC)
+                VOP(qmul_rec)(a + 4 * j, b + 4 * j, o + 4 * j);
+        }
+    }
+#endif
+    /* Packed arrays in the record order (k_ld4o) where the shim has one:
+     * its in-lane transposes cost fewer shuffles than the products of
+     * whole records (AVX2 float 22 %, AVX-512 float 8 % faster). */
+    for (; i + VW <= n; i += VW) {
+        V aw, ax, ay, az, bw, bx, by, bz, rw, rx, ry, rz;
+        LOCAL(k_ld4o)(rec, a + i * as, as, &aw, &ax, &ay, &az);
+        LOCAL(k_ld4o)(rec, b + i * bs, bs, &bw, &bx, &by, &bz);
+        LOCAL(k_qmul)(aw, ax, ay, az, bw, bx, by, bz, &rw, &rx, &ry, &rz);
+        LOCAL(k_st4o)(rec, o + i * os, os, rw, rx, ry, rz);
+    }
+    if (i < n && n >= VW && o != a && o != b) {
+        LOCAL(k_mul)(a + (n - VW) * as, as, b + (n - VW) * bs, bs, o + (n - VW) * os, os, VW);
+    } else if (i < n) {
+        R ab[4 * VW], bb[4 * VW], ob[4 * VW];
+        LOCAL(k_tail_in)(ab, a + i * as, as, 4, n - i);
+        LOCAL(k_tail_in)(bb, b + i * bs, bs, 4, n - i);
+        LOCAL(k_mul)(ab, 4, bb, 4, ob, 4, VW);
+        LOCAL(k_tail_out)(o + i * os, os, 4, ob, n - i);
+    }
+}
+
+static void LOCAL(k_mul_soa)(CS4 a, CS4 b, S4 o, size_t n)
+{
+    size_t i = 0;
+    for (; i + VW <= n; i += VW) {
+        V rw, rx, ry, rz;
+        LOCAL(k_qmul)(VOP(loadu)(a.w + i), VOP(loadu)(a.x + i), VOP(loadu)(a.y + i), VOP(loadu)(a.z + i),
+                      VOP(loadu)(b.w + i), VOP(loadu)(b.x + i), VOP(loadu)(b.y + i), VOP(loadu)(b.z + i), &rw, &rx,
+                      &ry, &rz);
+        VOP(storeu)(o.w + i, rw);
+        VOP(storeu)(o.x + i, rx);
+        VOP(storeu)(o.y + i, ry);
+        VOP(storeu)(o.z + i, rz);
+    }
+    if (i < n && n >= VW &&
+        LOCAL(k_soa_apart)((R *const[]){o.w, o.x, o.y, o.z}, 4,
+                           (const R *const[]){a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z}, 8)) {
+        LOCAL(k_mul_soa)(LOCAL(k_cs4_at)(a, n - VW), LOCAL(k_cs4_at)(b, n - VW), LOCAL(k_s4_at)(o, n - VW), VW);
+    } else if (i < n) {
+        R ab[4][VW], bb[4][VW], ob[4][VW];
+        LOCAL(k_mul_soa)(LOCAL(k_cs4_tail)(a, i, n - i, ab), LOCAL(k_cs4_tail)(b, i, n - i, bb), LOCAL(k_s4_buf)(ob),
+                         VW);
+        LOCAL(k_s4_tail_out)(o, i, n - i, ob);
+    }
+}
+
+/* ---- conjugate, inverse, normalize ------------------------------------ */
 
 static void LOCAL(k_conj)(const R *q, size_t qs, R *o, size_t os, size_t n)
 {

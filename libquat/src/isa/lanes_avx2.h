@@ -12,7 +12,6 @@
 
 #include <float.h>
 #include <immintrin.h>
-#include <limits.h>
 #include <stddef.h>
 
 typedef __m256 lqf_v;
@@ -251,27 +250,6 @@ static inline void lqf_st4r(float *p, lqf_v w, lqf_v x, lqf_v y, lqf_v z)
 static inline lqf_v lqf_loadr(const float *p)
 {
     return _mm256_permutevar8x32_ps(_mm256_loadu_ps(p), _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7));
-}
-
-/* Float Hamilton products of whole records, two quaternions per register
- * (one per 128-bit lane), as lqf_qmul_rec in lanes_avx512.h. Double has
- * none: one quaternion per register needs lane-crossing permutes and
- * measured no faster than the transposes. */
-#define LQF_QREC 2
-static inline void lqf_qmul_rec(const float *a, const float *b, float *o)
-{
-    const __m256 s1 = _mm256_castsi256_ps(_mm256_setr_epi32(INT_MIN, 0, INT_MIN, 0, INT_MIN, 0, INT_MIN, 0));
-    const __m256 s2 = _mm256_castsi256_ps(_mm256_setr_epi32(INT_MIN, 0, 0, INT_MIN, INT_MIN, 0, 0, INT_MIN));
-    const __m256 s3 = _mm256_castsi256_ps(_mm256_setr_epi32(INT_MIN, INT_MIN, 0, 0, INT_MIN, INT_MIN, 0, 0));
-    const __m256 va = _mm256_loadu_ps(a), vb = _mm256_loadu_ps(b);
-    __m256 r = _mm256_mul_ps(_mm256_permute_ps(va, 0x00), vb);
-    r = _mm256_add_ps(r, _mm256_xor_ps(_mm256_mul_ps(_mm256_permute_ps(va, 0x55),
-                                                     _mm256_permute_ps(vb, _MM_SHUFFLE(2, 3, 0, 1))), s1));
-    r = _mm256_add_ps(r, _mm256_xor_ps(_mm256_mul_ps(_mm256_permute_ps(va, 0xAA),
-                                                     _mm256_permute_ps(vb, _MM_SHUFFLE(1, 0, 3, 2))), s2));
-    r = _mm256_add_ps(r, _mm256_xor_ps(_mm256_mul_ps(_mm256_permute_ps(va, 0xFF),
-                                                     _mm256_permute_ps(vb, _MM_SHUFFLE(0, 1, 2, 3))), s3));
-    _mm256_storeu_ps(o, r);
 }
 
 /* Alignment (bytes) st3_nt needs. */

@@ -401,30 +401,16 @@ static inline lqf_v lqf_loadr(const float *p)
                                  _mm512_loadu_ps(p));
 }
 
-/* Hamilton products of whole records, without transposes: each 128-bit
- * (float) or 256-bit (double) lane holds one w x y z quaternion, and
+/* Double Hamilton products of whole records, without transposes: each
+ * 256-bit lane holds one w x y z quaternion, and
  * r = a_w b + s1·(a_x b1) + s2·(a_y b2) + s3·(a_z b3), with b1..b3 the
  * in-lane permutes (x w z y), (y z w x), (z y x w) of b, the a_c broadcast
  * in the lane and the signs s applied exactly by flipping the sign bit.
  * Lane by lane these are the operations of lq_quat?_mul in its order
  * (x − y = x + (−y) exactly), so the result is the same bit for bit.
- * LQF_QREC / LQD_QREC: quaternions per call (kernels.inc, k_mul). */
-#define LQF_QREC 4
-static inline void lqf_qmul_rec(const float *a, const float *b, float *o)
-{
-    const __m512 s1 = _mm512_castsi512_ps(_mm512_set4_epi32(0, INT_MIN, 0, INT_MIN));
-    const __m512 s2 = _mm512_castsi512_ps(_mm512_set4_epi32(INT_MIN, 0, 0, INT_MIN));
-    const __m512 s3 = _mm512_castsi512_ps(_mm512_set4_epi32(0, 0, INT_MIN, INT_MIN));
-    const __m512 va = _mm512_loadu_ps(a), vb = _mm512_loadu_ps(b);
-    __m512 r = _mm512_mul_ps(_mm512_permute_ps(va, 0x00), vb);
-    r = _mm512_add_ps(r, _mm512_xor_ps(_mm512_mul_ps(_mm512_permute_ps(va, 0x55),
-                                                     _mm512_permute_ps(vb, _MM_SHUFFLE(2, 3, 0, 1))), s1));
-    r = _mm512_add_ps(r, _mm512_xor_ps(_mm512_mul_ps(_mm512_permute_ps(va, 0xAA),
-                                                     _mm512_permute_ps(vb, _MM_SHUFFLE(1, 0, 3, 2))), s2));
-    r = _mm512_add_ps(r, _mm512_xor_ps(_mm512_mul_ps(_mm512_permute_ps(va, 0xFF),
-                                                     _mm512_permute_ps(vb, _MM_SHUFFLE(0, 1, 2, 3))), s3));
-    _mm512_storeu_ps(o, r);
-}
+ * LQD_QREC: quaternions per call (kernels.inc, k_mul). Float has the
+ * record order instead (ld4r / st4r), whose in-lane transposes measured
+ * 8 % faster than products of whole records. */
 #define LQD_QREC 2
 static inline void lqd_qmul_rec(const double *a, const double *b, double *o)
 {
