@@ -1088,7 +1088,10 @@ static inline void LOCAL(k_unitize)(V *w, V *x, V *y, V *z, M *ok)
     const V n2 = LOCAL(k_norm2)(*w, *x, *y, *z, ok);
     const V dev = KSUB_(n2, VOP(set1)(RC(1.0))), tol = VOP(set1)(RC(4.0) * R_EPS);
     const M keep = VOP(mand)(VOP(le)(dev, tol), VOP(le)(VOP(neg)(tol), dev));
-    const V nrm = VOP(sqrt)(n2);
+    V nrm;
+    if (VOP(bits)(keep) == KFULL) /* all unit already: the usual input */
+        return;
+    nrm = VOP(sqrt)(n2);
     *w = VOP(sel)(keep, *w, VOP(div)(*w, nrm));
     *x = VOP(sel)(keep, *x, VOP(div)(*x, nrm));
     *y = VOP(sel)(keep, *y, VOP(div)(*y, nrm));
