@@ -97,6 +97,22 @@ def render(rows, headers, out):
         out.write("| " + " | ".join(c.ljust(w) for c, w in zip(r, widths)) + " |\n")
 
 
+def judge(op, p, n, ratio, frac):
+    """The issue's verdicts for one row ("≥3×: PASS", ...) from its ratio
+    to the best peer and its fraction of the memory limit."""
+    verdicts = []
+    for kind, bound, only in TARGETS.get((op, p), []):
+        if only is not None and n not in only:
+            continue
+        if kind == "ratio":
+            ok = ratio is not None and ratio >= bound
+            verdicts.append("≥%g×: %s" % (bound, "PASS" if ok else "MISS"))
+        else:
+            ok = frac is not None and frac >= bound
+            verdicts.append("≥%d%% mem: %s" % (round(bound * 100), "PASS" if ok else "MISS"))
+    return verdicts
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("results")
@@ -133,7 +149,7 @@ def main():
 
     headers = ["op", "p", "n"] + isas + ["best peer", "peer ns", "ratio", "target", "scalar≤peer",
                                           "memcpy ns", "mem", "sse2→avx2"]
-    rows, peer_rows, misses, soa_notes, scalar_misses = [], [], [], [], []
+    rows, peer_rows, misses, soa_notes, scalar_misses, avx2_lines = [], [], [], [], [], []
     for op in OPS:
         for p in ("f", "d"):
             for n in sizes:
@@ -152,18 +168,13 @@ def main():
                 best_speer = min(speers, key=speers.get) if speers else None
                 ratio = peers[best_peer] / best_lq if best_peer else None
                 frac = mem / best_lq if mem is not None else None
-                verdicts = []
-                for kind, bound, only in TARGETS.get((op, p), []):
-                    if only is not None and n not in only:
-                        continue
-                    if kind == "ratio":
-                        ok = ratio is not None and ratio >= bound
-                        verdicts.append("≥%g×: %s" % (bound, "PASS" if ok else "MISS"))
-                    else:
-                        ok = frac is not None and frac >= bound
-                        verdicts.append("≥%d%% mem: %s" % (round(bound * 100), "PASS" if ok else "MISS"))
-                    if not ok:
-                        misses.append("%s/%s n=%s %s" % (op, p, fmt_n(n), verdicts[-1]))
+                verdicts = judge(op, p, n, ratio, frac)
+                misses += ["%s/%s n=%s %s" % (op, p, fmt_n(n), v) for v in verdicts if v.endswith("MISS")]
+                if lq.get("avx2") is not None and best_lq < lq["avx2"] and best_peer:
+                    # What a CPU with AVX2 but not AVX-512 runs (the issue's reference machine).
+                    a2 = judge(op, p, n, peers[best_peer] / lq["avx2"], mem / lq["avx2"] if mem is not None else None)
+                    avx2_lines += ["%s/%s n=%s %.2f× %s" % (op, p, fmt_n(n), peers[best_peer] / lq["avx2"], v)
+                                   for v in a2]
                 scalar = lq.get("scalar")
                 scalar_ok = "—"
                 if scalar is not None and best_speer:
@@ -197,6 +208,9 @@ def main():
         for s in soa_notes:
             out.write("  " + s + "\n")
     out.write("\nTargets missed: %s\n" % ("none" if not misses else "; ".join(misses)))
+    if avx2_lines:
+        out.write("Targets with the AVX2 kernels alone (a CPU without AVX-512; ratio to the same peers): %s\n"
+                  % "; ".join(avx2_lines))
     out.write("Scalar path slower than the best peer's scalar code: %s\n"
               % ("none" if not scalar_misses else "; ".join(scalar_misses)))
 
