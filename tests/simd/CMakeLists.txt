@@ -38,7 +38,7 @@ endif()
 add_executable(simd_isa_report isa_report.c)
 target_link_libraries(simd_isa_report PRIVATE libquat::libquat)
 
-set(_lq_simd_tests batch_ops batch_more batch_large batch_slerp batch_args dispatch isa_env)
+set(_lq_simd_tests batch_ops batch_more batch_large batch_slerp batch_args dispatch isa_env upper_state)
 foreach(_t IN LISTS _lq_simd_tests)
     lq_add_gtest(simd_${_t} LABEL simd SOURCES test_${_t}.cpp)
     target_include_directories(simd_${_t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

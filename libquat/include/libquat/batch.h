@@ -49,10 +49,12 @@
  * or loops over the core. Every op has SIMD kernels in every SIMD ISA.
  * Speed: packed arrays (stride 0 or the element size) are transposed to
  * SoA with shuffles; other strides are gathered number by number. Packed
- * products (lq_batch?_mul with every stride 4) under AVX-512, and in float
- * under AVX2, multiply whole quaternions in their registers instead.
- * Rotating a large packed array (8 MiB of output or more) into a separate
- * one writes it with streaming stores, past the cache.
+ * double products (lq_batchd_mul with every stride 4) under AVX-512
+ * multiply whole quaternions in their registers instead. Rotating a large
+ * packed array (8 MiB of output or more) into a separate one writes it
+ * with streaming stores, past the cache. Under AVX2 and AVX-512 every call
+ * returns with the upper halves of the vector registers cleared
+ * (vzeroupper), so the caller's SSE code after it runs at full speed.
  *
  * Thread safety: reentrant; the only shared state is the active kernel
  * table (dispatch.h), read once per call.

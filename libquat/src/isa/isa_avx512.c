@@ -31,6 +31,7 @@
 
 #define LQ_TABLE_NAME lq_kernels_avx512
 #define LQ_TABLE_ISA LQ_ISA_AVX512
+#define LQ_TABLE_CLEAR_UPPER
 #include "simd_table.inc"
 
 #else

@@ -19,39 +19,45 @@
 #include "libquat/batch.h"
 #include "libquat/dispatch.h"
 
-/* X(return type, name, parameter list) for one precision. */
-#define LQ_KERNEL_OPS(X, R, Q, M4, CS3, S3, CS4, S4)                                          \
-    X(void, rotate, (Q q, const R *v, size_t vs, R *o, size_t os, size_t n))                  \
-    X(void, rotate_each, (const R *q, size_t qs, const R *v, size_t vs, R *o, size_t os, size_t n)) \
-    X(void, rotate_soa, (Q q, CS3 v, S3 o, size_t n))                                         \
-    X(void, rotate_each_soa, (CS4 q, CS3 v, S3 o, size_t n))                                  \
-    X(void, transform_points, (const M4 *t, const R *p, size_t ps, R *o, size_t os, size_t n)) \
-    X(void, transform_dirs, (const M4 *t, const R *p, size_t ps, R *o, size_t os, size_t n))  \
-    X(void, mul, (const R *a, size_t as, const R *b, size_t bs, R *o, size_t os, size_t n))   \
-    X(void, mul_soa, (CS4 a, CS4 b, S4 o, size_t n))                                          \
-    X(void, conj, (const R *q, size_t qs, R *o, size_t os, size_t n))                         \
-    X(void, inverse, (const R *q, size_t qs, R *o, size_t os, size_t n))                      \
-    X(void, normalize, (const R *q, size_t qs, R *o, size_t os, size_t n))                    \
-    X(void, slerp, (const R *a, size_t as, const R *b, size_t bs, const R *t, R *o, size_t os, size_t n)) \
-    X(void, nlerp, (const R *a, size_t as, const R *b, size_t bs, const R *t, R *o, size_t os, size_t n)) \
-    X(void, sample_track,                                                                     \
-      (const R *kt, const R *keys, size_t nk, lq_track_interp method, const R *times, R *o, size_t os, \
-       size_t n))                                                                             \
-    X(void, to_mat3, (const R *q, size_t qs, R *o, size_t os, size_t n))                      \
-    X(void, to_mat4, (const R *q, size_t qs, R *o, size_t os, size_t n))                      \
-    X(void, mat3_to_quat, (const R *m, size_t ms, R *o, size_t os, size_t n))                 \
-    X(void, from_euler, (const R *a, size_t as, lq_euler conv, R *o, size_t os, size_t n))    \
-    X(lq_status, to_euler,                                                                    \
-      (const R *q, size_t qs, lq_euler conv, R *ang, size_t as, int *gimbal, size_t n))       \
-    X(void, angular_distance, (const R *a, size_t as, const R *b, size_t bs, R *o, size_t n)) \
-    X(void, make_continuous, (R *q, size_t qs, size_t n))
+/* X(return type, name, parameter list, argument list) for one precision:
+ * the argument list names the parameters in order, for wrappers that
+ * forward a call (simd_table.inc). */
+#define LQ_KERNEL_OPS(X, R, Q, M4, CS3, S3, CS4, S4)                                                                  \
+    X(void, rotate, (Q q, const R *v, size_t vs, R *o, size_t os, size_t n), (q, v, vs, o, os, n))                    \
+    X(void, rotate_each, (const R *q, size_t qs, const R *v, size_t vs, R *o, size_t os, size_t n),                   \
+      (q, qs, v, vs, o, os, n))                                                                                       \
+    X(void, rotate_soa, (Q q, CS3 v, S3 o, size_t n), (q, v, o, n))                                                   \
+    X(void, rotate_each_soa, (CS4 q, CS3 v, S3 o, size_t n), (q, v, o, n))                                            \
+    X(void, transform_points, (const M4 *t, const R *p, size_t ps, R *o, size_t os, size_t n), (t, p, ps, o, os, n))  \
+    X(void, transform_dirs, (const M4 *t, const R *p, size_t ps, R *o, size_t os, size_t n), (t, p, ps, o, os, n))    \
+    X(void, mul, (const R *a, size_t as, const R *b, size_t bs, R *o, size_t os, size_t n), (a, as, b, bs, o, os, n)) \
+    X(void, mul_soa, (CS4 a, CS4 b, S4 o, size_t n), (a, b, o, n))                                                    \
+    X(void, conj, (const R *q, size_t qs, R *o, size_t os, size_t n), (q, qs, o, os, n))                              \
+    X(void, inverse, (const R *q, size_t qs, R *o, size_t os, size_t n), (q, qs, o, os, n))                           \
+    X(void, normalize, (const R *q, size_t qs, R *o, size_t os, size_t n), (q, qs, o, os, n))                         \
+    X(void, slerp, (const R *a, size_t as, const R *b, size_t bs, const R *t, R *o, size_t os, size_t n),             \
+      (a, as, b, bs, t, o, os, n))                                                                                    \
+    X(void, nlerp, (const R *a, size_t as, const R *b, size_t bs, const R *t, R *o, size_t os, size_t n),             \
+      (a, as, b, bs, t, o, os, n))                                                                                    \
+    X(void, sample_track,                                                                                             \
+      (const R *kt, const R *keys, size_t nk, lq_track_interp method, const R *times, R *o, size_t os,                \
+       size_t n),                                                                                                     \
+      (kt, keys, nk, method, times, o, os, n))                                                                        \
+    X(void, to_mat3, (const R *q, size_t qs, R *o, size_t os, size_t n), (q, qs, o, os, n))                           \
+    X(void, to_mat4, (const R *q, size_t qs, R *o, size_t os, size_t n), (q, qs, o, os, n))                           \
+    X(void, mat3_to_quat, (const R *m, size_t ms, R *o, size_t os, size_t n), (m, ms, o, os, n))                      \
+    X(void, from_euler, (const R *a, size_t as, lq_euler conv, R *o, size_t os, size_t n), (a, as, conv, o, os, n))   \
+    X(lq_status, to_euler, (const R *q, size_t qs, lq_euler conv, R *ang, size_t as, int *gimbal, size_t n),          \
+      (q, qs, conv, ang, as, gimbal, n))                                                                              \
+    X(void, angular_distance, (const R *a, size_t as, const R *b, size_t bs, R *o, size_t n), (a, as, b, bs, o, n))   \
+    X(void, make_continuous, (R *q, size_t qs, size_t n), (q, qs, n))
 
 #define LQ_KERNEL_OPS_F(X) \
     LQ_KERNEL_OPS(X, float, lq_quatf, lq_mat4f, lq_vec3f_csoa, lq_vec3f_soa, lq_quatf_csoa, lq_quatf_soa)
 #define LQ_KERNEL_OPS_D(X) \
     LQ_KERNEL_OPS(X, double, lq_quatd, lq_mat4d, lq_vec3d_csoa, lq_vec3d_soa, lq_quatd_csoa, lq_quatd_soa)
 
-#define LQ_KERNEL_FIELD_(ret, name, args) ret(*name) args;
+#define LQ_KERNEL_FIELD_(ret, name, params, args) ret(*name) params;
 typedef struct lq_kernels_f { LQ_KERNEL_OPS_F(LQ_KERNEL_FIELD_) } lq_kernels_f;
 typedef struct lq_kernels_d { LQ_KERNEL_OPS_D(LQ_KERNEL_FIELD_) } lq_kernels_d;
 
@@ -66,15 +72,15 @@ typedef struct lq_kernels {
 /* The scalar kernels (isa_scalar.c): loops over the scalar core. Every
  * table (the scalar one included) uses them for the ops kernels.inc has
  * no kernel for. */
-#define LQ_KERNEL_PROTO_F_(ret, name, args) ret lq_ks_##name##_f args;
-#define LQ_KERNEL_PROTO_D_(ret, name, args) ret lq_ks_##name##_d args;
+#define LQ_KERNEL_PROTO_F_(ret, name, params, args) ret lq_ks_##name##_f params;
+#define LQ_KERNEL_PROTO_D_(ret, name, params, args) ret lq_ks_##name##_d params;
 LQ_KERNEL_OPS_F(LQ_KERNEL_PROTO_F_)
 LQ_KERNEL_OPS_D(LQ_KERNEL_PROTO_D_)
 
 /* Positional initialisers: kernel `name` of a table is the function
  * <prefix>_<name>_f / _d. */
-#define LQ_KERNEL_INIT_KS_F_(ret, name, args) lq_ks_##name##_f,
-#define LQ_KERNEL_INIT_KS_D_(ret, name, args) lq_ks_##name##_d,
+#define LQ_KERNEL_INIT_KS_F_(ret, name, params, args) lq_ks_##name##_f,
+#define LQ_KERNEL_INIT_KS_D_(ret, name, params, args) lq_ks_##name##_d,
 
 /* The tables. Those of ISAs not compiled into this build do not exist;
  * src/batch/dispatch.c knows which do from isa_config.h. */
