@@ -229,8 +229,9 @@ static inline V LOCAL(k_norm2)(V w, V x, V y, V z, M *in_range)
  * ld3/st3 and a 3·3·VW-number buffer instead of 4-number records at
  * stride 9 and a gather or scatter for the ninth number: faster only where
  * the shim's 3-record transposes are a few whole-register permutes
- * (VM9: AVX-512's two-source permutes, NEON's ld3/st3). Under SSE2, AVX2
- * and one lane wide the 4-number route measured 30–40 % faster. */
+ * (VM9: AVX-512's two-source permutes, NEON's ld3/st3). Under SSE2 and
+ * AVX2 the 4-number route measured 2–36 % faster (most for float
+ * to_mat3); one lane wide both are the same nine stores and loads. */
 static inline void LOCAL(k_st9)(R *p, V e[3][3])
 {
     R col[3][3 * VW];
