@@ -131,7 +131,7 @@ static inline void lqf_int3_(lqf_v x, lqf_v y, lqf_v z, lqf_v *a, lqf_v *b, lqf_
     const lqf_v zx = _mm256_shuffle_ps(z, x, _MM_SHUFFLE(3, 1, 2, 0));
     *a = _mm256_shuffle_ps(_mm256_unpacklo_ps(x, y), zx, _MM_SHUFFLE(2, 0, 1, 0));
     *b = _mm256_shuffle_ps(_mm256_shuffle_ps(y, z, _MM_SHUFFLE(1, 1, 1, 1)), _mm256_unpackhi_ps(x, y),
-                        _MM_SHUFFLE(1, 0, 2, 0));
+                           _MM_SHUFFLE(1, 0, 2, 0));
     *c = _mm256_shuffle_ps(zx, _mm256_unpackhi_ps(y, z), _MM_SHUFFLE(3, 2, 3, 1));
 }
 static inline void lqf_tr4_(lqf_v r0, lqf_v r1, lqf_v r2, lqf_v r3, lqf_v *a, lqf_v *b, lqf_v *c, lqf_v *d)

@@ -27,9 +27,10 @@
  * vzeroupper, so that no call returns with the upper halves of the
  * vector registers in use. The compiler does not always emit it itself
  * (GCC 12 left it out of return paths of AVX-512 float to_euler and
- * double conj), and where it is missing every later legacy-SSE instruction of the process (the scalar core, the
- * SSE2 kernels, the caller's own code) merges with that state: measured
- * twice as slow on an AVX-512 core until some code clears it.
+ * double conj), and where it is missing every later legacy-SSE
+ * instruction of the process (the scalar core, the SSE2 kernels, the
+ * caller's own code) merges with that state: measured twice as slow on
+ * an AVX-512 core until some code clears it.
  * tests/simd/test_upper_state.cpp checks every entry under every ISA. */
 #  define LQ_LEAVE_void(call) \
       call;                   \
