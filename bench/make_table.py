@@ -172,9 +172,9 @@ def main():
                 misses += ["%s/%s n=%s %s" % (op, p, fmt_n(n), v) for v in verdicts if v.endswith("MISS")]
                 if lq.get("avx2") is not None and best_lq < lq["avx2"] and best_peer:
                     # What a CPU with AVX2 but not AVX-512 runs (the reference machine).
-                    a2 = judge(op, p, n, peers[best_peer] / lq["avx2"], mem / lq["avx2"] if mem is not None else None)
-                    avx2_lines += ["%s/%s n=%s %.2f× %s" % (op, p, fmt_n(n), peers[best_peer] / lq["avx2"], v)
-                                   for v in a2]
+                    r2 = peers[best_peer] / lq["avx2"]
+                    a2 = judge(op, p, n, r2, mem / lq["avx2"] if mem is not None else None)
+                    avx2_lines += ["%s/%s n=%s %.2f× %s" % (op, p, fmt_n(n), r2, v) for v in a2]
                 scalar = lq.get("scalar")
                 scalar_ok = "—"
                 if scalar is not None and best_speer:
