@@ -228,25 +228,11 @@ static inline void lqd_st4(double *p, size_t s, lqd_v w, lqd_v x, lqd_v y, lqd_v
     lqd_st2x_(p + s + 2, p + 3 * s + 2, _mm256_unpackhi_pd(y, z));
 }
 
-/* Packed float quaternions (stride 4) in record order, as in
- * lanes_avx512.h: four plain loads and the in-lane transpose, without
- * the 128-bit inserts of ld4. Lane 4L + j holds element 2j + L (L in 0…1,
- * j in 0…3). */
-#define LQF_REC4 1
-static inline void lqf_ld4r(const float *p, lqf_v *w, lqf_v *x, lqf_v *y, lqf_v *z)
-{
-    lqf_tr4_(_mm256_loadu_ps(p), _mm256_loadu_ps(p + 8), _mm256_loadu_ps(p + 16), _mm256_loadu_ps(p + 24), w, x, y,
-             z);
-}
-static inline void lqf_st4r(float *p, lqf_v w, lqf_v x, lqf_v y, lqf_v z)
-{
-    lqf_v r0, r1, r2, r3;
-    lqf_tr4_(w, x, y, z, &r0, &r1, &r2, &r3);
-    _mm256_storeu_ps(p, r0);
-    _mm256_storeu_ps(p + 8, r1);
-    _mm256_storeu_ps(p + 16, r2);
-    _mm256_storeu_ps(p + 24, r3);
-}
+/* Packed float quaternions in record order (lanes_rec4.h: lane 4L + j
+ * holds element 2j + L): four plain loads and the in-lane transpose,
+ * without the 128-bit inserts of ld4. loadr: one number per element into
+ * that order. */
+#include "lanes_rec4.h"
 static inline lqf_v lqf_loadr(const float *p)
 {
     return _mm256_permutevar8x32_ps(_mm256_loadu_ps(p), _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7));

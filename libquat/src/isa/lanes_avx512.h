@@ -349,28 +349,9 @@ static inline void lqd_st4(double *p, size_t s, lqd_v w, lqd_v x, lqd_v y, lqd_v
         _mm512_storeu_pd(p + 24, _mm512_mask_blend_pd(0xCC, _mm512_permutex2var_pd(w, i3, x), _mm512_permutex2var_pd(y, i3, z)));
     }
 }
-/* Packed quaternions (stride 4) in record order: the 4×4 transpose within
- * each 128-bit lane of the four registers (lqf_tr4_), in-lane shuffles
- * only. Lane
- * 4L + j then holds element 4j + L of the block (L, j in 0…3), not
- * element 4L + j; ld4r, st4r and loadr agree on that order, and the
- * kernels that use them (kernels.inc, k_ld4o) have every input and
- * output per element, so only the transposes' cost changes. */
-#define LQF_REC4 1
-static inline void lqf_ld4r(const float *p, lqf_v *w, lqf_v *x, lqf_v *y, lqf_v *z)
-{
-    lqf_tr4_(_mm512_loadu_ps(p), _mm512_loadu_ps(p + 16), _mm512_loadu_ps(p + 32), _mm512_loadu_ps(p + 48), w, x, y,
-             z);
-}
-static inline void lqf_st4r(float *p, lqf_v w, lqf_v x, lqf_v y, lqf_v z)
-{
-    lqf_v r0, r1, r2, r3;
-    lqf_tr4_(w, x, y, z, &r0, &r1, &r2, &r3);
-    _mm512_storeu_ps(p, r0);
-    _mm512_storeu_ps(p + 16, r1);
-    _mm512_storeu_ps(p + 32, r2);
-    _mm512_storeu_ps(p + 48, r3);
-}
+/* Packed float quaternions in record order (lanes_rec4.h: lane 4L + j
+ * holds element 4j + L of the block, L and j in 0…3). */
+#include "lanes_rec4.h"
 /* Packed 3-vectors in the same record order (lane 4L + j: element
  * 4j + L), for kernels that mix them with ld4r (rotate_each): the same
  * permutes as ld3 / st3, with the lanes' index vectors reordered. */
