@@ -1,12 +1,18 @@
 // test_batch_slerp.cpp — the guards of lq_quat?_slerp in the SIMD slerp
 // kernels, every ISA against the scalar core (DESIGN.md §4): slerp(q, q),
 // slerp(q, −q), slerp(q, −q′) at tiny angles, t outside [0, 1], non-unit
-// inputs, and NaN/zero lanes among clean ones (a lane's result never
-// depends on its neighbours).
+// inputs, pairs about 90° apart (a·b within rounding of 0), and NaN/zero
+// lanes among clean ones (a lane's result never depends on its
+// neighbours). Each family runs twice: with t cycling through values
+// inside and outside [0, 1] (every block then holds some t outside, the
+// kernels' general path), and with every t in [0, 1] (the kernels' series
+// path, batch.h), endpoints included.
 //
 // Bound (batch.h): each component within 4ε·(1 + 2|t − ½|) of the scalar
 // core's; the endpoints t = 0 and t = 1 bit for bit; NaN exactly where the
 // core gives NaN. The scalar ISA is bit-identical.
+#include <algorithm>
+#include <cstdio>
 #include <type_traits>
 
 #include "simd_support.h"
@@ -29,10 +35,11 @@ template <class T> using Q = typename lq::simd::Types<T>::Q;
 
 template <class T> Q<T> to_t(lq_quatd q) { return {T(q.w), T(q.x), T(q.y), T(q.z)}; }
 
-// Runs the pairs (a[i], b[i], t[i]) as one batch under every ISA.
+// Runs the pairs (a[i], b[i], t[i]) as one batch under every ISA; *worst
+// collects the largest difference in units of ε·(1 + 2|t − ½|).
 template <class T>
 void check_pairs(const std::string &what, const std::vector<Q<T>> &a, const std::vector<Q<T>> &b,
-                 const std::vector<T> &t)
+                 const std::vector<T> &t, double *worst)
 {
     SCOPED_TRACE(what);
     const std::size_t n = a.size();
@@ -60,9 +67,12 @@ void check_pairs(const std::string &what, const std::vector<Q<T>> &a, const std:
                 if (exact)
                     EXPECT_TRUE(lq::simd::same_value(got, w[k]))
                         << "element " << i << " t=" << t[i] << " component " << k << ": " << got << " vs " << w[k];
-                else
-                    EXPECT_LE(std::fabs(static_cast<double>(got) - static_cast<double>(w[k])), bound)
-                        << "element " << i << " t=" << t[i] << " component " << k << ": " << got << " vs " << w[k];
+                else {
+                    const double diff = std::fabs(static_cast<double>(got) - static_cast<double>(w[k]));
+                    EXPECT_LE(diff, bound) << "element " << i << " t=" << t[i] << " component " << k << ": " << got
+                                           << " vs " << w[k];
+                    *worst = std::max(*worst, diff / (bound / 4.0));
+                }
             }
         }
     });
@@ -71,9 +81,12 @@ void check_pairs(const std::string &what, const std::vector<Q<T>> &a, const std:
 const double kTs[] = {0.0, 1.0, 0.5, 0.3, 0.75, -0.5, 1.5, -2.0, 3.0, 100.0, -250.0};
 constexpr std::size_t kNt = sizeof kTs / sizeof kTs[0];
 
-template <class T> void check_guards()
+// in_segment: every t in [0, 1] (uniform, exactly 0 and 1 in some lanes);
+// else t cycles through kTs.
+template <class T> double check_guards(bool in_segment)
 {
-    std::mt19937_64 g = lq::test::rng(31337);
+    std::mt19937_64 g = lq::test::rng(in_segment ? 4242 : 31337);
+    double worst = 0;
     // 3 blocks of the widest ISA and a tail, for every family below.
     const std::size_t n = lq::simd::kMaxN;
     const double angles[] = {1e-1, 1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-9};
@@ -82,10 +95,13 @@ template <class T> void check_guards()
     auto add = [&](Q<T> x, Q<T> y, std::size_t i) {
         a.push_back(x);
         b.push_back(y);
-        t.push_back(static_cast<T>(kTs[i % kNt]));
+        if (!in_segment)
+            t.push_back(static_cast<T>(kTs[i % kNt]));
+        else
+            t.push_back(i % 13 == 5 ? T(0) : i % 13 == 9 ? T(1) : static_cast<T>(lq::test::uniform(g, 0.0, 1.0)));
     };
     auto flush = [&](const std::string &what) {
-        check_pairs<T>(what, a, b, t);
+        check_pairs<T>(what + (in_segment ? ", t in [0, 1]" : ""), a, b, t, &worst);
         a.clear(), b.clear(), t.clear();
     };
     for (std::size_t i = 0; i < n; ++i) {
@@ -113,6 +129,16 @@ template <class T> void check_guards()
         add(Q<T>{p.w * s, p.x * s, p.y * s, p.z * s}, Q<T>{q.w / s, q.x / s, q.y / s, q.z / s}, i);
     }
     flush("non-unit inputs");
+    for (std::size_t i = 0; i < n; ++i) {
+        // b = a rotated by 90° on S³ (a·b = 0 up to rounding) and nudged.
+        const Q<T> p = to_t<T>(lq::test::random_unit_quatd(g));
+        const double e = i % 2 ? 1e-7 : 1e-3;
+        const lq_quatd o{-double(p.x), double(p.w), -double(p.z) + lq::test::uniform(g, -e, e),
+                         double(p.y) + lq::test::uniform(g, -e, e)};
+        const double l = std::sqrt(o.w * o.w + o.x * o.x + o.y * o.y + o.z * o.z);
+        add(p, Q<T>{T(o.w / l), T(o.x / l), T(o.y / l), T(o.z / l)}, i);
+    }
+    flush("pairs about 90 degrees apart");
     const T nan = std::numeric_limits<T>::quiet_NaN();
     for (std::size_t i = 0; i < n; ++i) {
         const Q<T> p = to_t<T>(lq::test::random_unit_quatd(g));
@@ -128,9 +154,28 @@ template <class T> void check_guards()
             t.back() = std::numeric_limits<T>::infinity();
     }
     flush("NaN, zero and non-finite t lanes among clean ones");
+    return worst;
 }
 
-TEST(BatchSlerp, GuardsFloat) { check_guards<float>(); }
-TEST(BatchSlerp, GuardsDouble) { check_guards<double>(); }
+TEST(BatchSlerp, GuardsFloat)
+{
+    const double w = check_guards<float>(false);
+    std::printf("slerp, float, t inside and outside [0, 1]: largest difference %.2f eps(1 + 2|t - 1/2|)\n", w);
+}
+TEST(BatchSlerp, GuardsDouble)
+{
+    const double w = check_guards<double>(false);
+    std::printf("slerp, double, t inside and outside [0, 1]: largest difference %.2f eps(1 + 2|t - 1/2|)\n", w);
+}
+TEST(BatchSlerp, GuardsInSegmentFloat)
+{
+    const double w = check_guards<float>(true);
+    std::printf("slerp, float, t in [0, 1]: largest difference %.2f eps(1 + 2|t - 1/2|)\n", w);
+}
+TEST(BatchSlerp, GuardsInSegmentDouble)
+{
+    const double w = check_guards<double>(true);
+    std::printf("slerp, double, t in [0, 1]: largest difference %.2f eps(1 + 2|t - 1/2|)\n", w);
+}
 
 }  // namespace

@@ -999,16 +999,19 @@ static void LOCAL(k_make_continuous)(R *q, size_t qs, size_t n)
  * scalar core's libm atan2, sin and cos are replaced by Cephes' minimax
  * polynomials (Moshier, Cephes Math Library, atan.c/atanf.c and
  * sin.c/sinf.c: within 1 ε on their ranges), with Cody–Waite reduction
- * by π/2, and a few divisions by multiplications with a reciprocal. Every
- * guard of lq_quat?_slerp stays and rounds as in the core: unitize (pass
- * through within 4ε of unit, else divide by the norm), the hemisphere
- * test on the rounded dot product, t exactly 0 or 1 returning the
- * unitized endpoint bit for bit. Lanes the polynomial path does not cover
- * send their block to the scalar core: a norm outside [smallest normal,
- * max] (zero, subnormal, non-finite input; b − a that small, i.e. a == b
- * to rounding), |φ| = |t − ½|·Ω above 8192 (huge or non-finite t), and
- * the rounding-level cases the core treats apart (|b − a| > |a + b|, a
- * vanishing orthogonal component).
+ * by π/2 (skipped when every phase is within π/4 already), and a few
+ * divisions by multiplications with a reciprocal. In float, a block whose
+ * t are all in [0, 1] (the usual call) takes the series path instead: the
+ * arc's two coefficients as power series in cos α − 1 (k_arc_series), no
+ * angle at all. Every guard of lq_quat?_slerp stays and rounds as in the
+ * core: unitize (pass through within 4ε of unit, else divide by the
+ * norm), the hemisphere test on the rounded dot product, t exactly 0 or 1
+ * returning the unitized endpoint bit for bit. Lanes the polynomial path
+ * does not cover send their block to the scalar core: a norm outside
+ * [smallest normal, max] (zero, subnormal, non-finite input; b − a that
+ * small, i.e. a == b to rounding), |φ| = |t − ½|·Ω above 8192 (huge or
+ * non-finite t), and the rounding-level cases the core treats apart
+ * (|b − a| > |a + b|, a vanishing orthogonal component).
  */
 
 /* atan r for r in [0, 1]: direct below the switch point, else
@@ -1046,27 +1049,11 @@ static inline V LOCAL(k_atan01)(V r)
 #endif
 }
 
-/* sin and cos of x, |x| <= 8192: k = nearest integer to x·2/π (by the
- * add-and-subtract of 1.5·2^(mantissa bits)), r = x − k·π/2 in three parts
- * (each product exact), the polynomials on [−π/4, π/4], and the quadrant
- * k mod 4 as k − 4·round(k/4) in {−2, −1, 0, 1, 2}. */
-static inline void LOCAL(k_sincos)(V x, V *s, V *c)
+/* The sin and cos polynomials (Cephes) of r in [−π/4, π/4]. */
+static inline void LOCAL(k_sincos_poly)(V r, V *sp, V *cp)
 {
-#if R_IS_FLOAT
-    const V magic = VOP(set1)(12582912.0f);
-    const V p1 = VOP(set1)(1.5703125f), p2 = VOP(set1)(4.837512969970703125e-4f);
-    const V p3 = VOP(set1)(7.54978995489188216e-8f);
-#else
-    const V magic = VOP(set1)(6755399441055744.0);
-    const V p1 = VOP(set1)(1.57079625129699707031e0), p2 = VOP(set1)(7.54978941586159635335e-8);
-    const V p3 = VOP(set1)(5.39030285815811905290e-15);
-#endif
-    const V k = KSUB_(KADD(KMUL(x, VOP(set1)(RC(0.63661977236758134308))), magic), magic);
-    const V r = KSUB_(KSUB_(KSUB_(x, KMUL(k, p1)), KMUL(k, p2)), KMUL(k, p3));
     const V z = KMUL(r, r);
-    const V f = KSUB_(k, KMUL(VOP(set1)(RC(4.0)), KSUB_(KADD(KMUL(k, VOP(set1)(RC(0.25))), magic), magic)));
-    V sp, cp, ps, pc;
-    M q1, q2, q3;
+    V ps, pc;
 #if R_IS_FLOAT
     ps = VOP(fma)(VOP(set1)(-1.9515295891e-4f), z, VOP(set1)(8.3321608736e-3f));
     ps = VOP(fma)(ps, z, VOP(set1)(-1.6666654611e-1f));
@@ -1084,8 +1071,31 @@ static inline void LOCAL(k_sincos)(V x, V *s, V *c)
     pc = VOP(fma)(pc, z, VOP(set1)(-1.38888888888730564116e-3));
     pc = VOP(fma)(pc, z, VOP(set1)(4.16666666666665929218e-2));
 #endif
-    sp = VOP(fma)(KMUL(r, z), ps, r);
-    cp = VOP(fma)(KMUL(z, z), pc, VOP(fnma)(VOP(set1)(RC(0.5)), z, VOP(set1)(RC(1.0))));
+    *sp = VOP(fma)(KMUL(r, z), ps, r);
+    *cp = VOP(fma)(KMUL(z, z), pc, VOP(fnma)(VOP(set1)(RC(0.5)), z, VOP(set1)(RC(1.0))));
+}
+
+/* sin and cos of x, |x| <= 8192: k = nearest integer to x·2/π (by the
+ * add-and-subtract of 1.5·2^(mantissa bits)), r = x − k·π/2 in three parts
+ * (each product exact), the polynomials on [−π/4, π/4], and the quadrant
+ * k mod 4 as k − 4·round(k/4) in {−2, −1, 0, 1, 2}. */
+static inline void LOCAL(k_sincos)(V x, V *s, V *c)
+{
+#if R_IS_FLOAT
+    const V magic = VOP(set1)(12582912.0f);
+    const V p1 = VOP(set1)(1.5703125f), p2 = VOP(set1)(4.837512969970703125e-4f);
+    const V p3 = VOP(set1)(7.54978995489188216e-8f);
+#else
+    const V magic = VOP(set1)(6755399441055744.0);
+    const V p1 = VOP(set1)(1.57079625129699707031e0), p2 = VOP(set1)(7.54978941586159635335e-8);
+    const V p3 = VOP(set1)(5.39030285815811905290e-15);
+#endif
+    const V k = KSUB_(KADD(KMUL(x, VOP(set1)(RC(0.63661977236758134308))), magic), magic);
+    const V r = KSUB_(KSUB_(KSUB_(x, KMUL(k, p1)), KMUL(k, p2)), KMUL(k, p3));
+    const V f = KSUB_(k, KMUL(VOP(set1)(RC(4.0)), KSUB_(KADD(KMUL(k, VOP(set1)(RC(0.25))), magic), magic)));
+    V sp, cp;
+    M q1, q2, q3;
+    LOCAL(k_sincos_poly)(r, &sp, &cp);
     q1 = VOP(eq)(f, VOP(set1)(RC(1.0)));
     q3 = VOP(eq)(f, VOP(set1)(RC(-1.0)));
     q2 = VOP(mor)(VOP(eq)(f, VOP(set1)(RC(2.0))), VOP(eq)(f, VOP(set1)(RC(-2.0))));
@@ -1093,22 +1103,81 @@ static inline void LOCAL(k_sincos)(V x, V *s, V *c)
     *c = VOP(sel)(q1, VOP(neg)(sp), VOP(sel)(q2, VOP(neg)(cp), VOP(sel)(q3, sp, cp)));
 }
 
-/* The core's unitize: q when |q|² is within 4ε of 1, else q / |q|
- * (divided, as normalize does). *ok: |q|² in [smallest normal, max]. */
-static inline void LOCAL(k_unitize)(V *w, V *x, V *y, V *z, M *ok)
+/* k_sincos with the reduction skipped when every |x| <= K_SINCOS_NEAR: there
+ * k rounds to 0 (|x|·2/π < 1/2), r = x and the quadrant is 0, so the
+ * result is k_sincos's bit for bit, without the reduction's dependent
+ * steps. slerp's phase, |t − ½|·Ω with Ω <= π/2, is always there for t in
+ * [0, 1]. */
+#define K_SINCOS_NEAR RC(0.785)
+static inline void LOCAL(k_sincos_near)(V x, V *s, V *c)
 {
-    const V n2 = LOCAL(k_norm2)(*w, *x, *y, *z, ok);
-    const V dev = KSUB_(n2, VOP(set1)(RC(1.0))), tol = VOP(set1)(RC(4.0) * R_EPS);
+    const V lim = VOP(set1)(K_SINCOS_NEAR);
+    if (VOP(bits)(VOP(mand)(VOP(le)(VOP(neg)(lim), x), VOP(le)(x, lim))) == KFULL)
+        LOCAL(k_sincos_poly)(x, s, c);
+    else
+        LOCAL(k_sincos)(x, s, c);
+}
+
+/* The core's unitize: q when |q|² is within 4ε of 1, else q / |q|
+ * (divided, as normalize does). *ok: |q|² in [smallest normal, max].
+ * Returns |q|² for the lanes kept as they are, 1 for the divided ones. */
+static inline V LOCAL(k_unitize)(V *w, V *x, V *y, V *z, M *ok)
+{
+    const V n2 = LOCAL(k_norm2)(*w, *x, *y, *z, ok), one = VOP(set1)(RC(1.0));
+    const V dev = KSUB_(n2, one), tol = VOP(set1)(RC(4.0) * R_EPS);
     const M keep = VOP(mand)(VOP(le)(dev, tol), VOP(le)(VOP(neg)(tol), dev));
     V nrm;
     if (VOP(bits)(keep) == KFULL) /* all unit already: the usual input */
-        return;
+        return n2;
     nrm = VOP(sqrt)(n2);
     *w = VOP(sel)(keep, *w, VOP(div)(*w, nrm));
     *x = VOP(sel)(keep, *x, VOP(div)(*x, nrm));
     *y = VOP(sel)(keep, *y, VOP(div)(*y, nrm));
     *z = VOP(sel)(keep, *z, VOP(div)(*z, nrm));
+    return VOP(sel)(keep, n2, one);
 }
+
+#if R_IS_FLOAT
+/* The arc's two coefficients for the half angle α (0 <= α <= π/4) and a
+ * phase u in [−1, 1], from w = cos α − 1 alone, with no angle, atan or sin:
+ *   F = sin(uα) / sin α = u · Σ b_i w^i,  b_i = b_{i−1} (u² − i²) / (i(2i+1)),
+ *   G = cos(uα)         =     Σ c_i w^i,  c_i = c_{i−1} (u² − (i−1)²) / (i(2i−1)),
+ * b_0 = c_0 = 1: the series of sin(uα)/sin α and cos(uα) about α = 0 in
+ * powers of cos α − 1 (the hypergeometric series behind Eberly, "A Fast
+ * and Accurate Algorithm for Computing SLERP", J. Graphics, GPU and Game
+ * Tools 15(3), 2011, taken here at the half angle, where |w| <= 1 − √½
+ * and each term is at most 0.15 of the one before). Six terms of F and
+ * five of G, the last one scaled by 1 + μ for the tail (μ fitted to the
+ * worst case over u and α): within 0.07ε and 0.013ε of the true values.
+ * Evaluated in Horner form, each step one fma on the dependent chain. */
+#define K_SER_F(i, mu) VOP(fma)(KMUL(w, VOP(fma)(u2, VOP(set1)((mu) / ((float)(i) * (2.0f * (i) + 1.0f))), \
+                                                   VOP(set1)(-(mu) * (float)(i) / (2.0f * (i) + 1.0f)))), \
+                                f, one)
+#define K_SER_G(i, mu) VOP(fma)(KMUL(w, VOP(fma)(u2, VOP(set1)((mu) / ((float)(i) * (2.0f * (i) - 1.0f))), \
+                                                   VOP(set1)(-(mu) * (float)((i) - 1) * (float)((i) - 1) / \
+                                                             ((float)(i) * (2.0f * (i) - 1.0f))))), \
+                                g, one)
+static inline void LOCAL(k_arc_series)(V u, V w, V *sin_ratio, V *cos_u)
+{
+    const V one = VOP(set1)(1.0f), u2 = KMUL(u, u);
+    V f = one, g = one;
+    f = K_SER_F(6, 1.150210f);
+    g = K_SER_G(5, 1.116615f);
+    f = K_SER_F(5, 1.0f);
+    g = K_SER_G(4, 1.0f);
+    f = K_SER_F(4, 1.0f);
+    g = K_SER_G(3, 1.0f);
+    f = K_SER_F(3, 1.0f);
+    g = K_SER_G(2, 1.0f);
+    f = K_SER_F(2, 1.0f);
+    g = K_SER_G(1, 1.0f);
+    f = K_SER_F(1, 1.0f);
+    *sin_ratio = KMUL(u, f);
+    *cos_u = g;
+}
+#undef K_SER_F
+#undef K_SER_G
+#endif
 
 /* One element through the scalar core. */
 static inline Q LOCAL(k_slerp1)(Q a, Q b, R t, int shortest)
@@ -1128,15 +1197,17 @@ static inline void LOCAL(k_slerp_gen)(const R *a, size_t as, const R *b, size_t 
     const int rec = as == 4 && bs == 4 && os == 4;
     for (; i + VW <= n; i += VW) {
         V aw, ax, ay, az, bw, bx, by, bz, tt = LOCAL(k_ldo)(rec, t + i);
-        V sw, sx, sy, sz, dw, dx, dy, dz, sn2, dn2, sn, dn, omega, phi, sp, cp, rs, rd, k, rn2, rr, rw, rx, ry, rz;
+        V sw, sx, sy, sz, dw, dx, dy, dz, sn2, dn2, sn, dn, omega, phi, sp, cp, rs, rd, k, rn2, rr, rw, rx, ry, rz, c, nab2;
         M ok, ok2, flip, at0, at1, arc_ok;
         LOCAL(k_ld4o)(rec, a + i * as, as, &aw, &ax, &ay, &az);
         LOCAL(k_ld4o)(rec, b + i * bs, bs, &bw, &bx, &by, &bz);
-        LOCAL(k_unitize)(&aw, &ax, &ay, &az, &ok);
-        LOCAL(k_unitize)(&bw, &bx, &by, &bz, &ok2);
+        nab2 = KADD(LOCAL(k_unitize)(&aw, &ax, &ay, &az, &ok), LOCAL(k_unitize)(&bw, &bx, &by, &bz, &ok2));
         ok = VOP(mand)(ok, ok2);
-        flip = shortest ? VOP(lt)(KADD(KADD(KADD(KMUL(aw, bw), KMUL(ax, bx)), KMUL(ay, by)), KMUL(az, bz)), zero)
-                        : VOP(lt)(one, zero);
+        c = KADD(KADD(KADD(KMUL(aw, bw), KMUL(ax, bx)), KMUL(ay, by)), KMUL(az, bz));
+        flip = shortest ? VOP(lt)(c, zero) : VOP(lt)(one, zero);
+#if !R_IS_FLOAT
+        (void)nab2; /* the series path is float only */
+#endif
         bw = VOP(sel)(flip, VOP(neg)(bw), bw);
         bx = VOP(sel)(flip, VOP(neg)(bx), bx);
         by = VOP(sel)(flip, VOP(neg)(by), by);
@@ -1149,29 +1220,59 @@ static inline void LOCAL(k_slerp_gen)(const R *a, size_t as, const R *b, size_t 
         sn2 = LOCAL(k_norm2)(sw, sx, sy, sz, &arc_ok);
         dn2 = LOCAL(k_norm2)(dw, dx, dy, dz, &ok2);
         arc_ok = VOP(mand)(arc_ok, ok2);
-        sn = VOP(sqrt)(sn2);
-        dn = VOP(sqrt)(dn2);
-        arc_ok = VOP(mand)(arc_ok, VOP(le)(dn, sn));
-        omega = KMUL(VOP(set1)(RC(2.0)), LOCAL(k_atan01)(VOP(div)(dn, sn)));
-        phi = KMUL(KSUB_(tt, half), omega);
-        arc_ok = VOP(mand)(arc_ok, VOP(mand)(VOP(le)(VOP(neg)(phi_max), phi), VOP(le)(phi, phi_max)));
-        LOCAL(k_sincos)(phi, &sp, &cp);
-        /* m = s/|s|, n = d/|d| made orthogonal to m and renormalised. */
-        rs = VOP(div)(one, sn);
-        rd = VOP(div)(one, dn);
-        sw = KMUL(sw, rs), sx = KMUL(sx, rs), sy = KMUL(sy, rs), sz = KMUL(sz, rs);
-        dw = KMUL(dw, rd), dx = KMUL(dx, rd), dy = KMUL(dy, rd), dz = KMUL(dz, rd);
-        k = KADD(KADD(KADD(KMUL(dw, sw), KMUL(dx, sx)), KMUL(dy, sy)), KMUL(dz, sz));
-        dw = VOP(fnma)(k, sw, dw), dx = VOP(fnma)(k, sx, dx), dy = VOP(fnma)(k, sy, dy), dz = VOP(fnma)(k, sz, dz);
-        rn2 = LOCAL(k_norm2)(dw, dx, dy, dz, &ok2);
-        arc_ok = VOP(mand)(arc_ok, ok2);
-        rr = VOP(div)(one, VOP(sqrt)(rn2));
-        rw = VOP(fma)(cp, sw, KMUL(KMUL(sp, rr), dw));
-        rx = VOP(fma)(cp, sx, KMUL(KMUL(sp, rr), dx));
-        ry = VOP(fma)(cp, sy, KMUL(KMUL(sp, rr), dy));
-        rz = VOP(fma)(cp, sz, KMUL(KMUL(sp, rr), dz));
-        rr = VOP(div)(one, VOP(sqrt)(LOCAL(k_norm2)(rw, rx, ry, rz, &ok2)));
-        arc_ok = VOP(mand)(arc_ok, ok2);
+#if R_IS_FLOAT
+        if (VOP(bits)(VOP(mand)(VOP(le)(zero, tt), VOP(le)(tt, one))) == KFULL) {
+            /* Every t in [0, 1], so the phase u = 2t − 1 is in [−1, 1]. With
+             * α the half angle, cos α = √((1 + a·b)/2) (a·b divided by
+             * |a||b|, to first order by (|a|² + |b|²)/2), m = s/|s| and n =
+             * d'/|d'| (d' the part of d orthogonal to s), the core's arc
+             * cos(uα) m + sin(uα) n is, as |s| = 2 cos α and |d'| = 2 sin α
+             * for unit a and b, proportional to cos(uα)·s + cos α·(sin(uα)
+             * / sin α)·d': the two coefficients of k_arc_series, with no
+             * atan, sin or cos on the way. Renormalised as in the core. */
+            const V cn = KMUL(VOP(sel)(flip, VOP(neg)(c), c), VOP(fnma)(half, nab2, VOP(set1)(2.0f)));
+            V cosa, f, g, e, xf;
+            arc_ok = VOP(mand)(arc_ok, VOP(le)(dn2, sn2));
+            cosa = VOP(sqrt)(VOP(fma)(half, cn, half));
+            LOCAL(k_arc_series)(KSUB_(KADD(tt, tt), one), KSUB_(cosa, one), &f, &g);
+            e = VOP(div)(KADD(KADD(KADD(KMUL(dw, sw), KMUL(dx, sx)), KMUL(dy, sy)), KMUL(dz, sz)), sn2);
+            dw = VOP(fnma)(e, sw, dw), dx = VOP(fnma)(e, sx, dx), dy = VOP(fnma)(e, sy, dy), dz = VOP(fnma)(e, sz, dz);
+            (void)LOCAL(k_norm2)(dw, dx, dy, dz, &ok2);
+            arc_ok = VOP(mand)(arc_ok, ok2);
+            xf = KMUL(cosa, f);
+            rw = VOP(fma)(g, sw, KMUL(xf, dw));
+            rx = VOP(fma)(g, sx, KMUL(xf, dx));
+            ry = VOP(fma)(g, sy, KMUL(xf, dy));
+            rz = VOP(fma)(g, sz, KMUL(xf, dz));
+            rr = VOP(div)(one, VOP(sqrt)(LOCAL(k_norm2)(rw, rx, ry, rz, &ok2)));
+            arc_ok = VOP(mand)(arc_ok, ok2);
+        } else
+#endif
+        {
+            sn = VOP(sqrt)(sn2);
+            dn = VOP(sqrt)(dn2);
+            arc_ok = VOP(mand)(arc_ok, VOP(le)(dn, sn));
+            omega = KMUL(VOP(set1)(RC(2.0)), LOCAL(k_atan01)(VOP(div)(dn, sn)));
+            phi = KMUL(KSUB_(tt, half), omega);
+            arc_ok = VOP(mand)(arc_ok, VOP(mand)(VOP(le)(VOP(neg)(phi_max), phi), VOP(le)(phi, phi_max)));
+            LOCAL(k_sincos_near)(phi, &sp, &cp);
+            /* m = s/|s|, n = d/|d| made orthogonal to m and renormalised. */
+            rs = VOP(div)(one, sn);
+            rd = VOP(div)(one, dn);
+            sw = KMUL(sw, rs), sx = KMUL(sx, rs), sy = KMUL(sy, rs), sz = KMUL(sz, rs);
+            dw = KMUL(dw, rd), dx = KMUL(dx, rd), dy = KMUL(dy, rd), dz = KMUL(dz, rd);
+            k = KADD(KADD(KADD(KMUL(dw, sw), KMUL(dx, sx)), KMUL(dy, sy)), KMUL(dz, sz));
+            dw = VOP(fnma)(k, sw, dw), dx = VOP(fnma)(k, sx, dx), dy = VOP(fnma)(k, sy, dy), dz = VOP(fnma)(k, sz, dz);
+            rn2 = LOCAL(k_norm2)(dw, dx, dy, dz, &ok2);
+            arc_ok = VOP(mand)(arc_ok, ok2);
+            rr = VOP(div)(one, VOP(sqrt)(rn2));
+            rw = VOP(fma)(cp, sw, KMUL(KMUL(sp, rr), dw));
+            rx = VOP(fma)(cp, sx, KMUL(KMUL(sp, rr), dx));
+            ry = VOP(fma)(cp, sy, KMUL(KMUL(sp, rr), dy));
+            rz = VOP(fma)(cp, sz, KMUL(KMUL(sp, rr), dz));
+            rr = VOP(div)(one, VOP(sqrt)(LOCAL(k_norm2)(rw, rx, ry, rz, &ok2)));
+            arc_ok = VOP(mand)(arc_ok, ok2);
+        }
         ok = VOP(mand)(ok, VOP(mor)(VOP(mor)(at0, at1), arc_ok));
         if (VOP(bits)(ok) != KFULL) {
             size_t j;
