@@ -159,12 +159,12 @@ LQ_API lq_status lq_batchd_normalize(const double *q, size_t q_stride, double *o
  * shortest path, every guard of the scalar functions in every lane.
  * nlerp: SIMD (its hemisphere test rounds the dot product as the scalar
  * core does, so a·b near 0 picks the same sign).
- * slerp: SIMD, with polynomial atan, sin and cos in place of libm's (in
- * float, for blocks whose t all lie in [0, 1], power series of the arc's
+ * slerp: SIMD, with polynomial atan, sin and cos in place of libm's (for
+ * blocks whose t all lie in [0, 1], power series of the arc's two
  * coefficients in the cosine of the half angle instead), so not
  * bit-identical: each component is within 4ε·(1 + 2|t − ½|) of the
  * scalar function's (ε = FLT_EPSILON or DBL_EPSILON; measured maximum
- * 1.6ε·(1 + 2|t − ½|)). The guards are the scalar function's, rounded as
+ * 1.6ε·(1 + 2|t − ½|) in float, 1.9ε·(1 + 2|t − ½|) in double). The guards are the scalar function's, rounded as
  * it rounds them: the same hemisphere choice, t exactly 0 or 1 returns its
  * result bit for bit, and lanes with zero, subnormal, huge or non-finite
  * input, a == b to within rounding, or |t − ½|·angle above 8192 take the

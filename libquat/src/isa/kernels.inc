@@ -1000,8 +1000,8 @@ static void LOCAL(k_make_continuous)(R *q, size_t qs, size_t n)
  * polynomials (Moshier, Cephes Math Library, atan.c/atanf.c and
  * sin.c/sinf.c: within 1 ε on their ranges), with Cody–Waite reduction
  * by π/2 (skipped when every phase is within π/4 already), and a few
- * divisions by multiplications with a reciprocal. In float, a block whose
- * t are all in [0, 1] (the usual call) takes the series path instead: the
+ * divisions by multiplications with a reciprocal. A block whose t are
+ * all in [0, 1] (the usual call) takes the series path instead: the
  * arc's two coefficients as power series in cos α − 1 (k_arc_series), no
  * angle at all. Every guard of lq_quat?_slerp stays and rounds as in the
  * core: unitize (pass through within 4ε of unit, else divide by the
@@ -1137,7 +1137,6 @@ static inline V LOCAL(k_unitize)(V *w, V *x, V *y, V *z, M *ok)
     return VOP(sel)(keep, n2, one);
 }
 
-#if R_IS_FLOAT
 /* The arc's two coefficients for the half angle α (0 <= α <= π/4) and a
  * phase u in [−1, 1], from w = cos α − 1 alone, with no angle, atan or sin:
  *   F = sin(uα) / sin α = u · Σ b_i w^i,  b_i = b_{i−1} (u² − i²) / (i(2i+1)),
@@ -1146,38 +1145,64 @@ static inline V LOCAL(k_unitize)(V *w, V *x, V *y, V *z, M *ok)
  * powers of cos α − 1 (the hypergeometric series behind Eberly, "A Fast
  * and Accurate Algorithm for Computing SLERP", J. Graphics, GPU and Game
  * Tools 15(3), 2011, taken here at the half angle, where |w| <= 1 − √½
- * and each term is at most 0.15 of the one before). Six terms of F and
- * five of G, the last one scaled by 1 + μ for the tail (μ fitted to the
- * worst case over u and α): within 0.07ε and 0.013ε of the true values.
+ * and each term is at most 0.15 of the one before). The last term is
+ * scaled by 1 + μ for the tail (μ fitted to the worst case over u and α).
+ * Float: six terms of F and five of G, within 0.07ε and 0.013ε of the
+ * true values; double: sixteen and fifteen, within 0.044ε and 0.024ε.
  * Evaluated in Horner form, each step one fma on the dependent chain. */
-#define K_SER_F(i, mu) VOP(fma)(KMUL(w, VOP(fma)(u2, VOP(set1)((mu) / ((float)(i) * (2.0f * (i) + 1.0f))), \
-                                                   VOP(set1)(-(mu) * (float)(i) / (2.0f * (i) + 1.0f)))), \
-                                f, one)
-#define K_SER_G(i, mu) VOP(fma)(KMUL(w, VOP(fma)(u2, VOP(set1)((mu) / ((float)(i) * (2.0f * (i) - 1.0f))), \
-                                                   VOP(set1)(-(mu) * (float)((i) - 1) * (float)((i) - 1) / \
-                                                             ((float)(i) * (2.0f * (i) - 1.0f))))), \
-                                g, one)
+#define K_SER_F(i, mu)                                                                                         \
+    VOP(fma)(KMUL(w, VOP(fma)(u2, VOP(set1)(RC(mu) / ((R)(i) * (RC(2.0) * (i) + RC(1.0)))),                   \
+                              VOP(set1)(-RC(mu) * (R)(i) / (RC(2.0) * (i) + RC(1.0))))),                      \
+             f, one)
+#define K_SER_G(i, mu)                                                                                         \
+    VOP(fma)(KMUL(w, VOP(fma)(u2, VOP(set1)(RC(mu) / ((R)(i) * (RC(2.0) * (i) - RC(1.0)))),                   \
+                              VOP(set1)(-RC(mu) * (R)((i) - 1) * (R)((i) - 1) / ((R)(i) * (RC(2.0) * (i) - RC(1.0)))))), \
+             g, one)
 static inline void LOCAL(k_arc_series)(V u, V w, V *sin_ratio, V *cos_u)
 {
-    const V one = VOP(set1)(1.0f), u2 = KMUL(u, u);
+    const V one = VOP(set1)(RC(1.0)), u2 = KMUL(u, u);
     V f = one, g = one;
-    f = K_SER_F(6, 1.150210f);
-    g = K_SER_G(5, 1.116615f);
-    f = K_SER_F(5, 1.0f);
-    g = K_SER_G(4, 1.0f);
-    f = K_SER_F(4, 1.0f);
-    g = K_SER_G(3, 1.0f);
-    f = K_SER_F(3, 1.0f);
-    g = K_SER_G(2, 1.0f);
-    f = K_SER_F(2, 1.0f);
-    g = K_SER_G(1, 1.0f);
-    f = K_SER_F(1, 1.0f);
+#if R_IS_FLOAT
+    f = K_SER_F(6, 1.150210);
+    g = K_SER_G(5, 1.116615);
+#else
+    f = K_SER_F(16, 1.162600);
+    g = K_SER_G(15, 1.150020);
+    f = K_SER_F(15, 1.0);
+    g = K_SER_G(14, 1.0);
+    f = K_SER_F(14, 1.0);
+    g = K_SER_G(13, 1.0);
+    f = K_SER_F(13, 1.0);
+    g = K_SER_G(12, 1.0);
+    f = K_SER_F(12, 1.0);
+    g = K_SER_G(11, 1.0);
+    f = K_SER_F(11, 1.0);
+    g = K_SER_G(10, 1.0);
+    f = K_SER_F(10, 1.0);
+    g = K_SER_G(9, 1.0);
+    f = K_SER_F(9, 1.0);
+    g = K_SER_G(8, 1.0);
+    f = K_SER_F(8, 1.0);
+    g = K_SER_G(7, 1.0);
+    f = K_SER_F(7, 1.0);
+    g = K_SER_G(6, 1.0);
+    f = K_SER_F(6, 1.0);
+    g = K_SER_G(5, 1.0);
+#endif
+    f = K_SER_F(5, 1.0);
+    g = K_SER_G(4, 1.0);
+    f = K_SER_F(4, 1.0);
+    g = K_SER_G(3, 1.0);
+    f = K_SER_F(3, 1.0);
+    g = K_SER_G(2, 1.0);
+    f = K_SER_F(2, 1.0);
+    g = K_SER_G(1, 1.0);
+    f = K_SER_F(1, 1.0);
     *sin_ratio = KMUL(u, f);
     *cos_u = g;
 }
 #undef K_SER_F
 #undef K_SER_G
-#endif
 
 /* One element through the scalar core. */
 static inline Q LOCAL(k_slerp1)(Q a, Q b, R t, int shortest)
@@ -1205,9 +1230,6 @@ static inline void LOCAL(k_slerp_gen)(const R *a, size_t as, const R *b, size_t 
         ok = VOP(mand)(ok, ok2);
         c = KADD(KADD(KADD(KMUL(aw, bw), KMUL(ax, bx)), KMUL(ay, by)), KMUL(az, bz));
         flip = shortest ? VOP(lt)(c, zero) : VOP(lt)(one, zero);
-#if !R_IS_FLOAT
-        (void)nab2; /* the series path is float only */
-#endif
         bw = VOP(sel)(flip, VOP(neg)(bw), bw);
         bx = VOP(sel)(flip, VOP(neg)(bx), bx);
         by = VOP(sel)(flip, VOP(neg)(by), by);
@@ -1220,7 +1242,6 @@ static inline void LOCAL(k_slerp_gen)(const R *a, size_t as, const R *b, size_t 
         sn2 = LOCAL(k_norm2)(sw, sx, sy, sz, &arc_ok);
         dn2 = LOCAL(k_norm2)(dw, dx, dy, dz, &ok2);
         arc_ok = VOP(mand)(arc_ok, ok2);
-#if R_IS_FLOAT
         if (VOP(bits)(VOP(mand)(VOP(le)(zero, tt), VOP(le)(tt, one))) == KFULL) {
             /* Every t in [0, 1], so the phase u = 2t − 1 is in [−1, 1]. With
              * α the half angle, cos α = √((1 + a·b)/2) (a·b divided by
@@ -1230,7 +1251,7 @@ static inline void LOCAL(k_slerp_gen)(const R *a, size_t as, const R *b, size_t 
              * for unit a and b, proportional to cos(uα)·s + cos α·(sin(uα)
              * / sin α)·d': the two coefficients of k_arc_series, with no
              * atan, sin or cos on the way. Renormalised as in the core. */
-            const V cn = KMUL(VOP(sel)(flip, VOP(neg)(c), c), VOP(fnma)(half, nab2, VOP(set1)(2.0f)));
+            const V cn = KMUL(VOP(sel)(flip, VOP(neg)(c), c), VOP(fnma)(half, nab2, VOP(set1)(RC(2.0))));
             V cosa, f, g, e, xf;
             arc_ok = VOP(mand)(arc_ok, VOP(le)(dn2, sn2));
             cosa = VOP(sqrt)(VOP(fma)(half, cn, half));
@@ -1246,9 +1267,7 @@ static inline void LOCAL(k_slerp_gen)(const R *a, size_t as, const R *b, size_t 
             rz = VOP(fma)(g, sz, KMUL(xf, dz));
             rr = VOP(div)(one, VOP(sqrt)(LOCAL(k_norm2)(rw, rx, ry, rz, &ok2)));
             arc_ok = VOP(mand)(arc_ok, ok2);
-        } else
-#endif
-        {
+        } else {
             sn = VOP(sqrt)(sn2);
             dn = VOP(sqrt)(dn2);
             arc_ok = VOP(mand)(arc_ok, VOP(le)(dn, sn));
