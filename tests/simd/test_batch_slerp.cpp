@@ -1,7 +1,8 @@
 // test_batch_slerp.cpp — the guards of lq_quat?_slerp in the SIMD slerp
 // kernels, every ISA against the scalar core (DESIGN.md §4): slerp(q, q),
 // slerp(q, −q), slerp(q, −q′) at tiny angles, t outside [0, 1], non-unit
-// inputs, pairs about 90° apart (a·b within rounding of 0), and NaN/zero
+// inputs, pairs about 90° apart (a·b within rounding of 0), b a scaled
+// copy of a (no part of b − a orthogonal to a + b), and NaN/zero
 // lanes among clean ones (a lane's result never depends on its
 // neighbours). Each family runs twice: with t cycling through values
 // inside and outside [0, 1] (every block then holds some t outside, the
@@ -139,6 +140,14 @@ template <class T> double check_guards(bool in_segment)
         add(p, Q<T>{T(o.w / l), T(o.x / l), T(o.y / l), T(o.z / l)}, i);
     }
     flush("pairs about 90 degrees apart");
+    for (std::size_t i = 0; i < n; ++i) {
+        // b = a scaled within the unit tolerance: b − a is parallel to a + b,
+        // its part orthogonal to a + b vanishes to rounding.
+        const Q<T> q = to_t<T>(lq::test::random_unit_quatd(g));
+        const T s = T(1) + T(1 + i % 3) * std::numeric_limits<T>::epsilon();
+        add(q, Q<T>{q.w * s, q.x * s, q.y * s, q.z * s}, i);
+    }
+    flush("b = a scaled within the unit tolerance");
     const T nan = std::numeric_limits<T>::quiet_NaN();
     for (std::size_t i = 0; i < n; ++i) {
         const Q<T> p = to_t<T>(lq::test::random_unit_quatd(g));

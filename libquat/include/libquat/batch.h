@@ -164,7 +164,8 @@ LQ_API lq_status lq_batchd_normalize(const double *q, size_t q_stride, double *o
  * coefficients in the cosine of the half angle instead), so not
  * bit-identical: each component is within 4ε·(1 + 2|t − ½|) of the
  * scalar function's (ε = FLT_EPSILON or DBL_EPSILON; measured maximum
- * 1.6ε·(1 + 2|t − ½|) in float, 1.9ε·(1 + 2|t − ½|) in double). The guards are the scalar function's, rounded as
+ * 2ε·(1 + 2|t − ½|), 1.6ε in float and 1.8ε in double where the ISA
+ * has fused multiply-add). The guards are the scalar function's, rounded as
  * it rounds them: the same hemisphere choice, t exactly 0 or 1 returns its
  * result bit for bit, and lanes with zero, subnormal, huge or non-finite
  * input, a == b to within rounding, or |t − ½|·angle above 8192 take the

@@ -1011,7 +1011,9 @@ static void LOCAL(k_make_continuous)(R *q, size_t qs, size_t n)
  * [smallest normal, max] (zero, subnormal, non-finite input; b − a that
  * small, i.e. a == b to rounding), |φ| = |t − ½|·Ω above 8192 (huge or
  * non-finite t), and the rounding-level cases the core treats apart
- * (|b − a| > |a + b|, a vanishing orthogonal component).
+ * (|b − a| > |a + b|; on the atan path also a vanishing orthogonal
+ * component, which the series path never divides by: there d' that small
+ * means b = a to within rounding, and the arc is a at every t).
  */
 
 /* atan r for r in [0, 1]: direct below the switch point, else
@@ -1258,8 +1260,6 @@ static inline void LOCAL(k_slerp_gen)(const R *a, size_t as, const R *b, size_t 
             LOCAL(k_arc_series)(KSUB_(KADD(tt, tt), one), KSUB_(cosa, one), &f, &g);
             e = VOP(div)(KADD(KADD(KADD(KMUL(dw, sw), KMUL(dx, sx)), KMUL(dy, sy)), KMUL(dz, sz)), sn2);
             dw = VOP(fnma)(e, sw, dw), dx = VOP(fnma)(e, sx, dx), dy = VOP(fnma)(e, sy, dy), dz = VOP(fnma)(e, sz, dz);
-            (void)LOCAL(k_norm2)(dw, dx, dy, dz, &ok2);
-            arc_ok = VOP(mand)(arc_ok, ok2);
             xf = KMUL(cosa, f);
             rw = VOP(fma)(g, sw, KMUL(xf, dw));
             rx = VOP(fma)(g, sx, KMUL(xf, dx));
