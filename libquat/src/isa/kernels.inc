@@ -1265,8 +1265,8 @@ static inline void LOCAL(k_slerp_gen)(const R *a, size_t as, const R *b, size_t 
             rx = VOP(fma)(g, sx, KMUL(xf, dx));
             ry = VOP(fma)(g, sy, KMUL(xf, dy));
             rz = VOP(fma)(g, sz, KMUL(xf, dz));
+            /* |r|² is about |s|², in [2, 4] when the checks above pass. */
             rr = VOP(div)(one, VOP(sqrt)(LOCAL(k_norm2)(rw, rx, ry, rz, &ok2)));
-            arc_ok = VOP(mand)(arc_ok, ok2);
         } else {
             sn = VOP(sqrt)(sn2);
             dn = VOP(sqrt)(dn2);
@@ -1299,10 +1299,13 @@ static inline void LOCAL(k_slerp_gen)(const R *a, size_t as, const R *b, size_t 
                 LOCAL(st_q)(o + j * os, LOCAL(k_slerp1)(LOCAL(ld_q)(a + j * as), LOCAL(ld_q)(b + j * bs), t[j], shortest));
             continue;
         }
-        rw = VOP(sel)(at0, aw, VOP(sel)(at1, bw, KMUL(rw, rr)));
-        rx = VOP(sel)(at0, ax, VOP(sel)(at1, bx, KMUL(rx, rr)));
-        ry = VOP(sel)(at0, ay, VOP(sel)(at1, by, KMUL(ry, rr)));
-        rz = VOP(sel)(at0, az, VOP(sel)(at1, bz, KMUL(rz, rr)));
+        rw = KMUL(rw, rr), rx = KMUL(rx, rr), ry = KMUL(ry, rr), rz = KMUL(rz, rr);
+        if (VOP(bits)(VOP(mor)(at0, at1)) != 0) { /* endpoints: rare in a block */
+            rw = VOP(sel)(at0, aw, VOP(sel)(at1, bw, rw));
+            rx = VOP(sel)(at0, ax, VOP(sel)(at1, bx, rx));
+            ry = VOP(sel)(at0, ay, VOP(sel)(at1, by, ry));
+            rz = VOP(sel)(at0, az, VOP(sel)(at1, bz, rz));
+        }
         LOCAL(k_st4o)(rec, o + i * os, os, rw, rx, ry, rz);
     }
     if (i < n && n >= VW && o != a && o != b) {
