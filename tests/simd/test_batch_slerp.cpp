@@ -166,25 +166,18 @@ template <class T> double check_guards(bool in_segment)
     return worst;
 }
 
-TEST(BatchSlerp, GuardsFloat)
+// Runs check_guards and prints the largest difference it saw.
+template <class T> void check_and_report(bool in_segment)
 {
-    const double w = check_guards<float>(false);
-    std::printf("slerp, float, t inside and outside [0, 1]: largest difference %.2f eps(1 + 2|t - 1/2|)\n", w);
+    const double w = check_guards<T>(in_segment);
+    std::printf("slerp, %s, %s: largest difference %.2f eps(1 + 2|t - 1/2|)\n",
+                std::is_same<T, float>::value ? "float" : "double",
+                in_segment ? "t in [0, 1]" : "t inside and outside [0, 1]", w);
 }
-TEST(BatchSlerp, GuardsDouble)
-{
-    const double w = check_guards<double>(false);
-    std::printf("slerp, double, t inside and outside [0, 1]: largest difference %.2f eps(1 + 2|t - 1/2|)\n", w);
-}
-TEST(BatchSlerp, GuardsInSegmentFloat)
-{
-    const double w = check_guards<float>(true);
-    std::printf("slerp, float, t in [0, 1]: largest difference %.2f eps(1 + 2|t - 1/2|)\n", w);
-}
-TEST(BatchSlerp, GuardsInSegmentDouble)
-{
-    const double w = check_guards<double>(true);
-    std::printf("slerp, double, t in [0, 1]: largest difference %.2f eps(1 + 2|t - 1/2|)\n", w);
-}
+
+TEST(BatchSlerp, GuardsFloat) { check_and_report<float>(false); }
+TEST(BatchSlerp, GuardsDouble) { check_and_report<double>(false); }
+TEST(BatchSlerp, GuardsInSegmentFloat) { check_and_report<float>(true); }
+TEST(BatchSlerp, GuardsInSegmentDouble) { check_and_report<double>(true); }
 
 }  // namespace

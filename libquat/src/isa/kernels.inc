@@ -1105,15 +1105,14 @@ static inline void LOCAL(k_sincos)(V x, V *s, V *c)
     *c = VOP(sel)(q1, VOP(neg)(sp), VOP(sel)(q2, VOP(neg)(cp), VOP(sel)(q3, sp, cp)));
 }
 
-/* k_sincos with the reduction skipped when every |x| <= K_SINCOS_NEAR: there
- * k rounds to 0 (|x|·2/π < 1/2), r = x and the quadrant is 0, so the
+/* k_sincos with the reduction skipped when every |x| <= 0.785: there k
+ * rounds to 0 (|x|·2/π < 1/2), r = x and the quadrant is 0, so the
  * result is k_sincos's bit for bit, without the reduction's dependent
  * steps. slerp's phase, |t − ½|·Ω with Ω <= π/2, is always there for t in
  * [0, 1]. */
-#define K_SINCOS_NEAR RC(0.785)
 static inline void LOCAL(k_sincos_near)(V x, V *s, V *c)
 {
-    const V lim = VOP(set1)(K_SINCOS_NEAR);
+    const V lim = VOP(set1)(RC(0.785));
     if (VOP(bits)(VOP(mand)(VOP(le)(VOP(neg)(lim), x), VOP(le)(x, lim))) == KFULL)
         LOCAL(k_sincos_poly)(x, s, c);
     else
@@ -1160,6 +1159,8 @@ static inline V LOCAL(k_unitize)(V *w, V *x, V *y, V *z, M *ok)
     VOP(fma)(KMUL(w, VOP(fma)(u2, VOP(set1)(RC(mu) / ((R)(i) * (RC(2.0) * (i) - RC(1.0)))),                   \
                               VOP(set1)(-RC(mu) * (R)((i) - 1) * (R)((i) - 1) / ((R)(i) * (RC(2.0) * (i) - RC(1.0)))))), \
              g, one)
+/* One Horner step of each: term i + 1 of F, term i of G. */
+#define K_SER_STEP(i) (f = K_SER_F((i) + 1, 1.0), g = K_SER_G(i, 1.0))
 static inline void LOCAL(k_arc_series)(V u, V w, V *sin_ratio, V *cos_u)
 {
     const V one = VOP(set1)(RC(1.0)), u2 = KMUL(u, u);
@@ -1170,41 +1171,17 @@ static inline void LOCAL(k_arc_series)(V u, V w, V *sin_ratio, V *cos_u)
 #else
     f = K_SER_F(16, 1.162600);
     g = K_SER_G(15, 1.150020);
-    f = K_SER_F(15, 1.0);
-    g = K_SER_G(14, 1.0);
-    f = K_SER_F(14, 1.0);
-    g = K_SER_G(13, 1.0);
-    f = K_SER_F(13, 1.0);
-    g = K_SER_G(12, 1.0);
-    f = K_SER_F(12, 1.0);
-    g = K_SER_G(11, 1.0);
-    f = K_SER_F(11, 1.0);
-    g = K_SER_G(10, 1.0);
-    f = K_SER_F(10, 1.0);
-    g = K_SER_G(9, 1.0);
-    f = K_SER_F(9, 1.0);
-    g = K_SER_G(8, 1.0);
-    f = K_SER_F(8, 1.0);
-    g = K_SER_G(7, 1.0);
-    f = K_SER_F(7, 1.0);
-    g = K_SER_G(6, 1.0);
-    f = K_SER_F(6, 1.0);
-    g = K_SER_G(5, 1.0);
+    K_SER_STEP(14), K_SER_STEP(13), K_SER_STEP(12), K_SER_STEP(11), K_SER_STEP(10);
+    K_SER_STEP(9), K_SER_STEP(8), K_SER_STEP(7), K_SER_STEP(6), K_SER_STEP(5);
 #endif
-    f = K_SER_F(5, 1.0);
-    g = K_SER_G(4, 1.0);
-    f = K_SER_F(4, 1.0);
-    g = K_SER_G(3, 1.0);
-    f = K_SER_F(3, 1.0);
-    g = K_SER_G(2, 1.0);
-    f = K_SER_F(2, 1.0);
-    g = K_SER_G(1, 1.0);
+    K_SER_STEP(4), K_SER_STEP(3), K_SER_STEP(2), K_SER_STEP(1);
     f = K_SER_F(1, 1.0);
     *sin_ratio = KMUL(u, f);
     *cos_u = g;
 }
 #undef K_SER_F
 #undef K_SER_G
+#undef K_SER_STEP
 
 /* One element through the scalar core. */
 static inline Q LOCAL(k_slerp1)(Q a, Q b, R t, int shortest)
