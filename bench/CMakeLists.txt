@@ -28,8 +28,9 @@ endif()
 set(LQ_BENCH_PEER_FLAGS -O3 -march=x86-64-v3)
 set(_lq_peer_sources peers/peer_plainc.c peers/peer_cglm.c peers/peer_eigen.cpp peers/peer_glm.cpp)
 add_library(lq_bench_peers STATIC ${_lq_peer_sources})
-# The same peers with the compiler's vectorisers off: their code for one
-# element, which libquat's scalar path is compared with (peer_api.h). A
+# The same peers with the compiler's vectorisers and their own SIMD code
+# off: their scalar code, which libquat's scalar ISA is compared with
+# (peer_api.h). A
 # shared library of hidden symbols, so its Eigen/GLM instantiations stay
 # apart from the vectorised ones.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
@@ -71,7 +72,7 @@ endif()
 string(STRIP "${_lq_cflags}" _lq_cflags)
 string(REPLACE ";" " " _lq_peer_flags "${LQ_BENCH_PEER_FLAGS}")
 string(REPLACE ";" " " _lq_novec_flags "${LQ_BENCH_NOVEC_FLAGS}")
-set(LQ_BENCH_INFO_PEERS "${_lq_peer_flags} (the -scalar peers add ${_lq_novec_flags})")
+set(LQ_BENCH_INFO_PEERS "${_lq_peer_flags} (the -scalar peers add ${_lq_novec_flags} and their own SIMD off: EIGEN_DONT_VECTORIZE, GLM_FORCE_PURE, cglm's __SSE__.. macros undefined)")
 set(LQ_BENCH_INFO_LIBQUAT "${_lq_bt_name} (${_lq_cflags} -ffp-contract=off -fno-math-errno -fno-semantic-interposition; the scalar unit -fno-tree-slp-vectorize), no -march; the ISA files add their own -m flags, chosen at run time")
 set(LQ_BENCH_INFO_COMPILERS "${CMAKE_C_COMPILER_ID} ${CMAKE_C_COMPILER_VERSION}, ${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}")
 configure_file(harness/build_info.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/build_info.h @ONLY)

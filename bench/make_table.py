@@ -142,8 +142,8 @@ def main():
     out.write("  ratio = best peer / best libquat (> 1: libquat faster); mem = memcpy of the bytes the op\n"
               "  moves (in + out) / best libquat, i.e. the fraction of the memory-bandwidth limit reached;\n"
               "  sse2→avx2 = SSE2 time / AVX2 time; scalar≤peer: libquat's scalar ISA no slower than the\n"
-              "  best peer's scalar code (the peers built with their vectorisers off, \"-scalar\"; the\n"
-              "  factor is libquat scalar / that peer). Targets (issue): rotate ≥3× at 1e3 and ≥85% mem at 1e7, rotate_each ≥2×,\n"
+              "  best peer's scalar code (the peers built with their vectorisers and their own SIMD off,\n"
+              "  \"-scalar\"; the factor is libquat scalar / that peer). Targets (issue): rotate ≥3× at 1e3 and ≥85% mem at 1e7, rotate_each ≥2×,\n"
               "  mul ≥1.5×, mul_soa ≥2.5×, slerp ≥8×, nlerp ≥3×, to_mat3/normalize/from_euler ≥2×,\n"
               "  double rotate ≥1.3× (float unless noted, every n unless noted). — : not measured / none.\n\n")
 

@@ -67,11 +67,14 @@ LQ_BENCH_PEER_TABLE(double, d)
  * build it, auto-vectorised, into a static library, and with the
  * compiler's vectorisers off (LQ_PEER_SCALAR_BUILD) into a shared library
  * of hidden symbols, so the two builds' inline and template code cannot
- * mix. The second is each peer's own code for one element (its SIMD
- * intrinsics included, e.g. Eigen's and cglm's quaternion product), not
- * vectorised across elements: what libquat's scalar path is compared
- * with. Its entry points end in _scalar_f / _scalar_d, its names in
- * "-scalar". */
+ * mix. The second is each peer's scalar code: its own SIMD paths off too
+ * (EIGEN_DONT_VECTORIZE; GLM_FORCE_PURE; cglm, which has no switch and
+ * picks SSE/AVX from the compiler's __SSE__ ... __AVX2__ macros, with
+ * those macros undefined before its headers), so a peer's product or
+ * normalize is its plain C code, as libquat's scalar ISA is. Still built
+ * -march=x86-64-v3, so the compiler may contract it into scalar fused
+ * multiply-adds. What libquat's scalar path is compared with. Its entry
+ * points end in _scalar_f / _scalar_d, its names in "-scalar". */
 #ifdef LQ_PEER_SCALAR_BUILD
 #  define LQ_PEER_ENTRY(lib, sfx) lq_peer_##lib##_scalar_##sfx
 #  define LQ_PEER_NAME(s) s "-scalar"

@@ -5,6 +5,19 @@
  * quaternion ↔ Euler functions and no SoA forms. */
 #include "peer_api.h"
 
+#ifdef LQ_PEER_SCALAR_BUILD
+/* cglm's scalar code (peer_api.h): it has no switch of its own and
+ * chooses its SSE/AVX paths from these macros alone. */
+#  undef __SSE__
+#  undef __SSE2__
+#  undef __SSE3__
+#  undef __SSSE3__
+#  undef __SSE4_1__
+#  undef __SSE4_2__
+#  undef __AVX__
+#  undef __AVX2__
+#  undef __FMA__
+#endif
 #include <cglm/cglm.h>
 
 #define CG(p) ((float *)(size_t)(p)) /* drop const for cglm's signatures */

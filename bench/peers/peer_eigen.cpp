@@ -4,6 +4,9 @@
 // matrices column-major (Eigen's default).
 #include "peer_api.h"
 
+#ifdef LQ_PEER_SCALAR_BUILD
+#  define EIGEN_DONT_VECTORIZE 1 /* Eigen's scalar code (peer_api.h) */
+#endif
 #include <Eigen/Geometry>
 
 #include <algorithm>

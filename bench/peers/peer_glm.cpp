@@ -4,6 +4,9 @@
 // column-major.
 #include "peer_api.h"
 
+#ifdef LQ_PEER_SCALAR_BUILD
+#  define GLM_FORCE_PURE /* GLM's scalar code (peer_api.h) */
+#endif
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 
