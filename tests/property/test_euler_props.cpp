@@ -11,6 +11,7 @@
 #include <cfloat>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 
 namespace {
@@ -319,4 +320,49 @@ TYPED_TEST(EulerProps, ClosestFollowsSlowPaths)
     }
     std::printf("[ measured ] closest on slow paths %s: worst jump %.3g of the rate bound\n", Api<T>::name,
                 worst_ratio);
+}
+
+// lq_quat?_from_euler computes q_i ⊗ q_j ⊗ q_k with the zero products of
+// the two general products left out (euler.inc): the same bits as
+// lq_quat?_mul applied to the three axis quaternions, then the canonical
+// sign, for every convention, random angles and exact special ones
+// (±0, ±π, ±π/2, 2π, tiny, huge).
+TYPED_TEST(EulerProps, FromEulerIsTheProductOfAxisQuaternions)
+{
+    using T = TypeParam;
+    using Q = typename Api<T>::Q;
+    LQ_SEED_TRACE();
+    auto g = lq::test::rng(404 + sizeof(T));
+    const T special[] = {T(0), T(-0.0), T(kPi), T(-kPi), T(kPi / 2), T(-kPi / 2), T(2 * kPi), T(1e-30), T(-3), T(1e4)};
+    const int n = 3000 * lq::test::iters();
+    auto axis_q = [](int axis, T angle) {
+        const T h = T(0.5) * angle, s = std::sin(h);
+        return Q{std::cos(h), axis == 0 ? s : T(0), axis == 1 ? s : T(0), axis == 2 ? s : T(0)};
+    };
+    auto canonical = [](Q q) {
+        const T f = q.w != 0 ? q.w : q.x != 0 ? q.x : q.y != 0 ? q.y : q.z;
+        if (f < 0)
+            q = Q{-q.w, -q.x, -q.y, -q.z};
+        return Q{q.w + T(0), q.x + T(0), q.y + T(0), q.z + T(0)};
+    };
+    for (int c = 0; c < LQ_EULER_COUNT; ++c) {
+        const lq_euler conv = conv_at(c);
+        SCOPED_TRACE(lq_euler_name(conv));
+        int ax[3];
+        ASSERT_EQ(lq_euler_axes(conv, ax), LQ_OK);
+        for (int k = 0; k < n; ++k) {
+            T a[3];
+            random_angles<T>(g, conv, k, a);
+            for (int e = 0; e < 3; ++e)
+                if ((k >> e) % 3 == 0)
+                    a[e] = special[(static_cast<std::size_t>(k) / 3 + static_cast<std::size_t>(e)) % 10];
+            const Q q0 = axis_q(ax[0], a[0]), q1 = axis_q(ax[1], a[1]), q2 = axis_q(ax[2], a[2]);
+            const Q want = canonical(lq_euler_is_intrinsic(conv) ? Api<T>::q_mul(Api<T>::q_mul(q0, q1), q2)
+                                                                 : Api<T>::q_mul(Api<T>::q_mul(q2, q1), q0));
+            const Q got = Api<T>::q_from_euler(a, conv);
+            ASSERT_EQ(0, std::memcmp(&got, &want, sizeof got))
+                << a[0] << " " << a[1] << " " << a[2] << ": " << got.w << " " << got.x << " " << got.y << " " << got.z
+                << " vs " << want.w << " " << want.x << " " << want.y << " " << want.z;
+        }
+    }
 }

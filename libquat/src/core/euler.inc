@@ -20,13 +20,42 @@ static const R LOCAL(gimbal_tol) = LQ_EULER_GIMBAL_TOL_D;
 
 /* ---- to rotations ----------------------------------------------------- */
 
-/* (cos(angle/2), sin(angle/2) e_axis). */
-static Q LOCAL(axis_quat)(int axis, R angle)
+/*
+ * q_i(e0) ⊗ q_j(e1) ⊗ q_m(e2), with q_a(e) = (cos(e/2), sin(e/2) e_a),
+ * i ≠ j (consecutive Euler axes differ), and m the third axis k
+ * (Tait–Bryan) or m = i (proper). This is lq_quat?_mul twice with the
+ * zero products left out: in t = q_i ⊗ q_j every component has one
+ * non-zero product, in t ⊗ q_m two, and adding or subtracting an exact
+ * zero changes no non-zero sum and no rounding, so the result equals the
+ * two general products bit for bit in every non-zero component (a zero
+ * may differ in sign; the canonical sign step makes every zero +0). The
+ * vector parts are written along (e_i, e_j, e_k); σ = ±1 is the sign of
+ * e_k in e_i × e_j (a multiply by σ is exact).
+ */
+static inline Q LOCAL(axis_product3)(const int ax[3], const R e[3])
 {
-    R h = RC(0.5) * angle;
-    R s = RSIN(h);
-    return QF(make)(RCOS(h), axis == 0 ? s : RC(0.0), axis == 1 ? s : RC(0.0),
-                    axis == 2 ? s : RC(0.0));
+    const int i = ax[0], j = ax[1];
+    const R sigma = (j - i + 3) % 3 == 1 ? RC(1.0) : RC(-1.0);
+    const R h0 = RC(0.5) * e[0], h1 = RC(0.5) * e[1], h2 = RC(0.5) * e[2];
+    const R c1 = RCOS(h0), s1 = RSIN(h0), c2 = RCOS(h1), s2 = RSIN(h1), c3 = RCOS(h2), s3 = RSIN(h2);
+    /* t = (c1 c2, s1 c2 e_i + c1 s2 e_j + σ s1 s2 e_k) */
+    const R tw = c1 * c2, ti = s1 * c2, tj = c1 * s2, tk = sigma * (s1 * s2);
+    R w, vi, vj, vk;
+    if (ax[2] != i) { /* m = k: t ⊗ (c3, s3 e_k) */
+        w = tw * c3 - tk * s3;
+        vi = ti * c3 + sigma * (tj * s3);
+        vj = tj * c3 - sigma * (ti * s3);
+        vk = tw * s3 + tk * c3;
+    } else { /* m = i: t ⊗ (c3, s3 e_i) */
+        w = tw * c3 - ti * s3;
+        vi = tw * s3 + ti * c3;
+        vj = tj * c3 + sigma * (tk * s3);
+        vk = tk * c3 - sigma * (tj * s3);
+    }
+    /* Placed by selects on the axes, which a loop over one convention
+     * predicts, rather than through an indexed array in memory. */
+    return QF(make)(w, i == 0 ? vi : j == 0 ? vj : vk, i == 1 ? vi : j == 1 ? vj : vk,
+                    i == 2 ? vi : j == 2 ? vj : vk);
 }
 
 /* 1 when angles is non-NULL, conv valid and all three angles finite; the
@@ -46,12 +75,13 @@ Q QF(from_euler)(const R angles[3], lq_euler conv)
         R nan = (R)NAN;
         return QF(make)(nan, nan, nan, nan);
     }
-    if (lq_euler_is_intrinsic(conv))
-        q = QF(mul)(QF(mul)(LOCAL(axis_quat)(ax[0], angles[0]), LOCAL(axis_quat)(ax[1], angles[1])),
-                    LOCAL(axis_quat)(ax[2], angles[2]));
-    else
-        q = QF(mul)(QF(mul)(LOCAL(axis_quat)(ax[2], angles[2]), LOCAL(axis_quat)(ax[1], angles[1])),
-                    LOCAL(axis_quat)(ax[0], angles[0]));
+    if (lq_euler_is_intrinsic(conv)) {
+        q = LOCAL(axis_product3)(ax, angles);
+    } else {
+        const int rax[3] = {ax[2], ax[1], ax[0]};
+        const R rang[3] = {angles[2], angles[1], angles[0]};
+        q = LOCAL(axis_product3)(rax, rang);
+    }
     return LOCAL(q_canonical_sign)(q);
 }
 

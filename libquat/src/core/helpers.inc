@@ -47,21 +47,25 @@ static inline Q LOCAL(q_nan)(void)
 /* Canonical sign of a quaternion with no natural sign (DESIGN.md §3.7):
  * w >= 0, and for w == 0 the first non-zero of x, y, z positive. Adding
  * +0 turns the −0s that a negation produces into +0, so the rule also
- * holds bitwise. */
+ * holds bitwise. The negation is a multiply by ±1 (exact, the same bits),
+ * not a branch: the sign of w is a coin toss for random rotations. For
+ * the usual non-zero, non-NaN w that factor is w's sign, copied (two bit
+ * operations, where a compare and a table look-up took a longer chain). */
 static inline Q LOCAL(q_canonical_sign)(Q q)
 {
-    int flip;
-    if (q.w != RC(0.0))
-        flip = q.w < RC(0.0);
+    static const R sign[2] = {RC(1.0), RC(-1.0)};
+    R s;
+    if (q.w != q.w) /* NaN: no flip */
+        s = RC(1.0);
+    else if (q.w != RC(0.0))
+        s = RCOPYSIGN(RC(1.0), q.w);
     else if (q.x != RC(0.0))
-        flip = q.x < RC(0.0);
+        s = sign[q.x < RC(0.0)];
     else if (q.y != RC(0.0))
-        flip = q.y < RC(0.0);
+        s = sign[q.y < RC(0.0)];
     else
-        flip = q.z < RC(0.0);
-    if (flip)
-        q = QF(neg)(q);
-    return QF(make)(q.w + RC(0.0), q.x + RC(0.0), q.y + RC(0.0), q.z + RC(0.0));
+        s = sign[q.z < RC(0.0)];
+    return QF(make)(q.w * s + RC(0.0), q.x * s + RC(0.0), q.y * s + RC(0.0), q.z * s + RC(0.0));
 }
 
 /* |q| and q/|q| on their common path, where no square over- or
