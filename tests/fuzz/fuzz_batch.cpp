@@ -253,9 +253,10 @@ void run(Input& in) {
             break;
         }
         case 12: {
-            // Against the scalar ISA's kernel (a loop over the core, which
-            // the simd tier holds bit-identical to it): any keys, any
-            // times, 1 to 6 keys at increasing times.
+            // Against the scalar ISA (the same kernels one lane wide; the
+            // simd tier holds both within batch.h's bounds of the core, 24ε
+            // each, inside the 64ε here): any keys, any times, 1 to 6 keys
+            // at increasing times.
             const size_t nk = 1 + in.byte() % 6;
             const auto method = static_cast<lq_track_interp>(in.byte() % 3);
             std::vector<T> kt(nk), keys(4 * nk);

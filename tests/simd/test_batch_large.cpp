@@ -104,9 +104,9 @@ template <class T> void check_squad_sorted_times()
         else
             return lq_quatd_squad_control(key(jp), key(j), key(jn));
     };
-    lq::simd::for_each_isa([&](lq_isa isa) {
-        // The SIMD kernels' three nested slerps: 24ε per component (batch.h).
-        const double tol = isa == LQ_ISA_SCALAR ? 0 : 24 * static_cast<double>(std::numeric_limits<T>::epsilon());
+    lq::simd::for_each_isa([&](lq_isa) {
+        // The kernels' three nested slerps: 24ε per component (batch.h).
+        const double tol = 24 * static_cast<double>(std::numeric_limits<T>::epsilon());
         auto close = [tol](T got, T want) {
             return lq::simd::same_value(got, want) ||
                    std::fabs(static_cast<double>(got) - static_cast<double>(want)) <= tol;
@@ -198,15 +198,11 @@ TEST(BatchLarge, AngularDistanceSmallAnglesDouble)
         lq::simd::stq(b.data() + 4 * i, r);
         want[i] = lq_quatd_angular_distance(q, r);
     }
-    lq::simd::for_each_isa([&](lq_isa isa) {
+    lq::simd::for_each_isa([&](lq_isa) {
         ASSERT_EQ(lq_batchd_angular_distance(a.data(), 0, b.data(), 0, out.data(), n), LQ_OK);
-        for (std::size_t i = 0; i < n; ++i) {
-            if (isa == LQ_ISA_SCALAR)
-                EXPECT_TRUE(lq::simd::same_value(out[i], want[i])) << "element " << i;
-            else
-                EXPECT_LE(std::fabs(out[i] - want[i]), 4 * std::numeric_limits<double>::epsilon() * want[i])
-                    << "element " << i << ": " << out[i] << " vs " << want[i];
-        }
+        for (std::size_t i = 0; i < n; ++i)
+            EXPECT_LE(std::fabs(out[i] - want[i]), 4 * std::numeric_limits<double>::epsilon() * want[i])
+                << "element " << i << ": " << out[i] << " vs " << want[i];
     });
 }
 
@@ -232,15 +228,11 @@ TEST(BatchLarge, AngularDistanceSmallAnglesFloat)
         lq::simd::stq(b.data() + 4 * i, rf);
         want[i] = lq_quatf_angular_distance(qf, rf);
     }
-    lq::simd::for_each_isa([&](lq_isa isa) {
+    lq::simd::for_each_isa([&](lq_isa) {
         ASSERT_EQ(lq_batchf_angular_distance(a.data(), stride, b.data(), 0, out.data(), n), LQ_OK);
-        for (std::size_t i = 0; i < n; ++i) {
-            if (isa == LQ_ISA_SCALAR)
-                EXPECT_TRUE(lq::simd::same_value(out[i], want[i])) << "element " << i;
-            else
-                EXPECT_LE(std::fabs(out[i] - want[i]), std::numeric_limits<float>::epsilon() * want[i])
-                    << "element " << i << ": " << out[i] << " vs " << want[i];
-        }
+        for (std::size_t i = 0; i < n; ++i)
+            EXPECT_LE(std::fabs(out[i] - want[i]), std::numeric_limits<float>::epsilon() * want[i])
+                << "element " << i << ": " << out[i] << " vs " << want[i];
     });
 }
 

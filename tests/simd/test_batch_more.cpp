@@ -1,7 +1,8 @@
 // test_batch_more.cpp — the batch ops that do not fit the AoS harness of
 // test_batch_ops.cpp: the SoA entry points, quaternion → Euler with its
 // flags and status, keyframe-track sampling and hemisphere continuity;
-// each under every supported ISA against the scalar core, bit for bit.
+// each under every supported ISA against the scalar core: bit for bit,
+// or within batch.h's bounds where the kernel uses polynomials.
 #include "lq_precision.h"
 #include "simd_support.h"
 
@@ -127,16 +128,17 @@ template <class T> void check_soa_ops()
 TEST(BatchSoa, Float) { check_soa_ops<float>(); }
 TEST(BatchSoa, Double) { check_soa_ops<double>(); }
 
-// Under a SIMD ISA each angle may differ from the scalar function's by
+// Under every ISA (the scalar one runs the same kernel one lane wide)
+// each angle may differ from the scalar function's by
 // kEulerTol·ε·π, modulo 2π (batch.h: an angle at ±π may come out on the
 // other side); flags and statuses are exact everywhere.
 constexpr double kEulerTol = 8;
 
-template <class T> bool angle_close(T got, T want, bool approx, double *worst)
+template <class T> bool angle_close(T got, T want, double *worst)
 {
     if (same_value(got, want))
         return true;
-    if (!approx || !std::isfinite(got) || !std::isfinite(want))
+    if (!std::isfinite(got) || !std::isfinite(want))
         return false;
     const double d = std::fabs(std::remainder(static_cast<double>(got) - static_cast<double>(want), 2 * M_PI)) /
                      (std::numeric_limits<T>::epsilon() * M_PI);
@@ -148,7 +150,7 @@ template <class T> void check_to_euler()
 {
     using Q = typename lq::simd::Types<T>::Q;
     double worst = 0;
-    lq::simd::for_each_isa([&](lq_isa isa) {
+    lq::simd::for_each_isa([&](lq_isa) {
         for (int c = 0; c < LQ_EULER_COUNT; ++c) {
             const lq_euler conv = static_cast<lq_euler>(c);
             for (int kind = 0; kind < lq::simd::kSpecialCount; ++kind) {
@@ -174,8 +176,7 @@ template <class T> void check_to_euler()
                 EXPECT_EQ(Soa<T>::to_euler(q.data(), 0, conv, ang.data(), 0, flags.data(), n), first);
                 for (std::size_t i = 0; i < n; ++i) {
                     for (int k = 0; k < 3; ++k)
-                        ASSERT_TRUE(angle_close(ang[3 * i + static_cast<std::size_t>(k)], want[3 * i + static_cast<std::size_t>(k)],
-                                                isa != LQ_ISA_SCALAR, &worst))
+                        ASSERT_TRUE(angle_close(ang[3 * i + static_cast<std::size_t>(k)], want[3 * i + static_cast<std::size_t>(k)], &worst))
                             << lq_euler_name(conv) << " element " << i << " angle " << k << ": "
                             << ang[3 * i + static_cast<std::size_t>(k)] << " vs " << want[3 * i + static_cast<std::size_t>(k)];
                     ASSERT_EQ(flags[i], want_flag[i]) << lq_euler_name(conv) << " element " << i;
@@ -200,7 +201,7 @@ template <class T> void check_to_euler_thresholds()
     const double tol = std::is_same<T, float>::value ? LQ_EULER_GIMBAL_TOL_F : LQ_EULER_GIMBAL_TOL_D;
     const double offsets[] = {0.0, 0.5, 0.999, 0.99999, 1.0, 1.00001, 1.001, 2.0, 100.0};
     double worst = 0;
-    lq::simd::for_each_isa([&](lq_isa isa) {
+    lq::simd::for_each_isa([&](lq_isa) {
         for (int c = 0; c < LQ_EULER_COUNT; ++c) {
             const lq_euler conv = static_cast<lq_euler>(c);
             const bool proper = lq_euler_is_proper(conv);
@@ -227,8 +228,7 @@ template <class T> void check_to_euler_thresholds()
                 ASSERT_EQ(lq::simd::core_to_euler(lq::simd::ldq(q.data() + 4 * i), conv, want.data(), &want_flag), LQ_OK);
                 ASSERT_EQ(flags[i], want_flag) << lq_euler_name(conv) << " element " << i;
                 for (int k = 0; k < 3; ++k)
-                    ASSERT_TRUE(angle_close(ang[3 * i + static_cast<std::size_t>(k)], want[static_cast<std::size_t>(k)],
-                                            isa != LQ_ISA_SCALAR, &worst))
+                    ASSERT_TRUE(angle_close(ang[3 * i + static_cast<std::size_t>(k)], want[static_cast<std::size_t>(k)], &worst))
                         << lq_euler_name(conv) << " element " << i << " angle " << k;
             }
         }
@@ -293,7 +293,7 @@ template <class T> bool track_close(T got, T want, double tol, double *worst)
 template <class T> void check_track()
 {
     double worst[3] = {0, 0, 0};
-    lq::simd::for_each_isa([&](lq_isa isa) {
+    lq::simd::for_each_isa([&](lq_isa) {
         for (std::size_t nk : {1u, 2u, 3u, 7u}) {
             std::mt19937_64 g = lq::test::rng(900u + nk);
             std::vector<T> kt(nk), keys(4 * nk);
@@ -322,7 +322,7 @@ template <class T> void check_track()
                 for (std::size_t i = 0; i < n; ++i) {
                     auto want = track_oracle<T>(kt, keys, m, times[i]);
                     auto got = lq::simd::ldq(out.data() + 4 * i);
-                    const double tol = isa == LQ_ISA_SCALAR || m == LQ_TRACK_NLERP ? 0 : m == LQ_TRACK_SQUAD ? kSquadTol : 8;
+                    const double tol = m == LQ_TRACK_NLERP ? 0 : m == LQ_TRACK_SQUAD ? kSquadTol : 8;
                     double *w = &worst[m];
                     ASSERT_TRUE(track_close(got.w, want.w, tol, w) && track_close(got.x, want.x, tol, w) &&
                                 track_close(got.y, want.y, tol, w) && track_close(got.z, want.z, tol, w))

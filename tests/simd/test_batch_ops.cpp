@@ -33,9 +33,12 @@ template <class T> struct AosOp {
     bool out_packed = false; // the op has no output stride
     int inplace_with = -1;   // input the output may coincide with, or -1
     bool has_t = false;
-    // > 0: under a SIMD ISA, components may differ from the scalar core by
-    // tol·ε·(1 + 2|t − ½|) (absolute; unit results) instead of not at all.
+    // > 0: the op's kernel may differ from the scalar core by
+    // tol·ε·(1 + 2|t − ½|) (absolute; unit results) instead of not at all,
+    // under every ISA (the scalar one runs the same kernel one lane wide)
+    // unless scalar_exact.
     double tol = 0;
+    bool scalar_exact = false;    // LQ_ISA_SCALAR loops over the core (batch.h)
     bool tol_grows_with_t = true; // the (1 + 2|t − ½|) factor applies
     bool sign_free = false;       // q and −q both accepted where |w| <= the bound
     bool tol_relative = false;    // the bound is scaled by |scalar result|
@@ -107,7 +110,7 @@ template <class T> void run_op(const AosOp<T> &op)
                             const T *ptrs[2] = {in[0].data(), op.n_in > 1 ? in[1].data() : nullptr};
                             lq_status s = op.batch(ptrs, st, t.data(), out, os, n);
                             ASSERT_EQ(s, LQ_OK) << "n=" << n;
-                            const bool approx = op.tol > 0 && isa != LQ_ISA_SCALAR;
+                            const bool approx = op.tol > 0 && !(op.scalar_exact && isa == LQ_ISA_SCALAR);
                             auto bound_of = [&](std::size_t e) {
                                 const double dt = op.tol_grows_with_t ? std::fabs(static_cast<double>(t[e]) - 0.5) : 0.0;
                                 return op.tol * std::numeric_limits<T>::epsilon() * (1 + 2 * dt);
@@ -362,12 +365,22 @@ template <class T> void run_conversion_ops()
         op.name = "mat3_to_quat";
         op.in_cnt[0] = 9;
         // Rotation matrices (with the special values put in like any other
-        // input) exercise every Shepperd pivot.
+        // input) exercise every Shepperd pivot. Some are not rotations, at
+        // the kernels' entry test (Σ m² <= 16, so every entry within ±4):
+        // entries of exactly ±4 with Σ m² above 16 (the core's plain
+        // branch, taken by the core), and one entry just beyond 4 (the
+        // core's rescaling branch).
         op.gen[0] = [](std::mt19937_64 &g, std::size_t i, int kind, T *p) {
             T q[4];
             lq::simd::gen_numbers<T>(g, i, lq::simd::kClean, q, 4, true);
             auto m = lq::simd::core_to_mat3(ldq(q));
             std::memcpy(p, &m, sizeof m);
+            if (i % 7 == 3) {
+                p[0] = T(4);
+                p[4] = T(-4);
+            } else if (i % 7 == 5) {
+                p[i % 9] = std::nextafter(T(4), T(5));
+            }
             if (kind != lq::simd::kClean && lq::simd::is_special_lane(i))
                 p[i % 9] = lq::simd::special_value<T>(kind);
         };
@@ -390,6 +403,7 @@ template <class T> void run_conversion_ops()
             return Api<T>::from_euler(in[0], st[0], conv, o, os, n);
         };
         op.tol = 4;
+        op.scalar_exact = true;
         op.tol_grows_with_t = false;
         op.sign_free = true;
         op.scalar = [conv](const T *const *in, T, T *o) { stq(o, lq::simd::core_from_euler(in[0], conv)); };

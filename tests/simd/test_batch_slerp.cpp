@@ -49,12 +49,12 @@ void check_pairs(const std::string &what, const std::vector<Q<T>> &a, const std:
         lq::simd::stq(pa.data() + 4 * i, a[i]);
         lq::simd::stq(pb.data() + 4 * i, b[i]);
     }
-    lq::simd::for_each_isa([&](lq_isa isa) {
+    lq::simd::for_each_isa([&](lq_isa) {
         ASSERT_EQ(Api<T>::slerp(pa.data(), 0, pb.data(), 0, t.data(), out.data(), 0, n), LQ_OK);
         for (std::size_t i = 0; i < n; ++i) {
             const Q<T> want = Api<T>::core(a[i], b[i], t[i]);
             const T w[4] = {want.w, want.x, want.y, want.z};
-            const bool exact = isa == LQ_ISA_SCALAR || t[i] == T(0) || t[i] == T(1);
+            const bool exact = t[i] == T(0) || t[i] == T(1);
             const double bound =
                 exact ? 0.0
                       : 4.0 * std::numeric_limits<T>::epsilon() * (1 + 2 * std::fabs(static_cast<double>(t[i]) - 0.5));

@@ -35,18 +35,22 @@
  * included (zero, NaN, infinite, non-unit): the batch result for a lane
  * never depends on its neighbours.
  * Accuracy: every ISA returns the scalar core's result bit for bit (NaN
- * payloads aside; under a SIMD ISA slerp, sample_track's slerp and squad,
- * from_euler, to_euler's angles and angular_distance are the exceptions,
- * with their bounds stated there), measured by tests/simd over every
- * supported ISA. The
+ * payloads aside; slerp, sample_track's slerp and squad, from_euler,
+ * to_euler's angles and angular_distance, whose kernels use polynomials
+ * in place of libm, are the exceptions, with their bounds stated there),
+ * measured by tests/simd over every supported ISA. The
  * kernels repeat the core's operations in its order and rounding (plain
  * multiplies and adds, correctly rounded sqrt and divide, no fused
  * multiply-add, in AVX2 and AVX-512 too), and send every lane that would
  * take another branch of the scalar function (a norm outside [smallest
  * normal, max], a non-finite input, t exactly 0 or 1 in nlerp, a matrix
- * entry outside [−4, 4] in mat3_to_quat) through the scalar core.
- * LQ_ISA_SCALAR runs the same kernels one element wide (inlined plain C)
- * or loops over the core. Every op has SIMD kernels in every SIMD ISA.
+ * entry outside [−4, 4] in mat3_to_quat: there every matrix with Σ m² > 16)
+ * through the scalar core.
+ * LQ_ISA_SCALAR runs the same kernels one element wide (inlined plain C,
+ * no fused multiply-add), within the same bounds, except from_euler,
+ * which there loops over the scalar function (bit-identical). The scalar
+ * functions themselves (quat.h, interp.h, euler.h) are the reference.
+ * Every op has SIMD kernels in every SIMD ISA.
  * Speed: packed arrays (stride 0 or the element size) are transposed to
  * SoA with shuffles; other strides are gathered number by number. Packed
  * double products (lq_batchd_mul with every stride 4) under AVX-512
@@ -169,8 +173,9 @@ LQ_API lq_status lq_batchd_normalize(const double *q, size_t q_stride, double *o
  * it rounds them: the same hemisphere choice, t exactly 0 or 1 returns its
  * result bit for bit, and lanes with zero, subnormal, huge or non-finite
  * input, a == b to within rounding, or |t − ½|·angle above 8192 take the
- * scalar function itself (bit-identical). LQ_ISA_SCALAR: the scalar
- * function, bit for bit. */
+ * scalar function itself (bit-identical). LQ_ISA_SCALAR: the same kernel
+ * one element wide, within the same bound (measured maximum as without
+ * fused multiply-add: 1.95ε float, 1.92ε double). */
 LQ_API lq_status lq_batchf_slerp(const float *a, size_t a_stride, const float *b, size_t b_stride,
                                  const float *t, float *out, size_t out_stride, size_t n);
 LQ_API lq_status lq_batchd_slerp(const double *a, size_t a_stride, const double *b, size_t b_stride,
@@ -205,7 +210,7 @@ LQ_API lq_status lq_batchd_nlerp(const double *a, size_t a_stride, const double 
  * most); SQUAD, three nested slerps, within 24ε per component (measured
  * maximum 1ε). At u = 0 or 1 (a key time, or outside the track) every
  * scheme returns the key as the scalar function does, bit for bit.
- * LQ_ISA_SCALAR: the scalar functions, bit for bit.
+ * LQ_ISA_SCALAR: the same kernels one element wide, within the same bounds.
  */
 LQ_API lq_status lq_batchf_sample_track(const float *key_times, const float *keys, size_t n_keys,
                                         lq_track_interp method, const float *times, float *out,
@@ -259,7 +264,7 @@ LQ_API lq_status lq_batchd_from_euler(const double *angles, size_t angles_stride
  * outside [0.55, 1.8] take the scalar function), each angle within
  * 8ε·π of the scalar function's modulo 2π (measured maximum 2.6ε·π; an
  * angle at ±π may come out as the other end of (−π, π]).
- * LQ_ISA_SCALAR: the scalar function, bit for bit. */
+ * LQ_ISA_SCALAR: the same kernel one element wide, within the same bound. */
 LQ_API lq_status lq_batchf_to_euler(const float *q, size_t q_stride, lq_euler conv, float *angles,
                                     size_t angles_stride, int *gimbal_lock, size_t n);
 LQ_API lq_status lq_batchd_to_euler(const double *q, size_t q_stride, lq_euler conv, double *angles,
@@ -275,7 +280,7 @@ LQ_API lq_status lq_batchd_to_euler(const double *q, size_t q_stride, lq_euler c
  * (bit-identical). Float: the scalar function computes in double, and so
  * does the SIMD kernel (inputs widened, the double kernel, results
  * rounded): the scalar result or one float ulp from it.
- * LQ_ISA_SCALAR: the scalar function, bit for bit. */
+ * LQ_ISA_SCALAR: the same kernels one element wide, within the same bounds. */
 LQ_API lq_status lq_batchf_angular_distance(const float *a, size_t a_stride, const float *b,
                                             size_t b_stride, float *out, size_t n);
 LQ_API lq_status lq_batchd_angular_distance(const double *a, size_t a_stride, const double *b,

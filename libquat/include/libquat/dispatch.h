@@ -32,7 +32,7 @@ LQ_BEGIN_DECLS
 
 /* Instruction sets. Values are stable ABI (bit positions of the mask). */
 typedef enum lq_isa {
-    LQ_ISA_SCALAR = 0, /* plain C loops over the scalar core: always there */
+    LQ_ISA_SCALAR = 0, /* plain C, one element at a time: always there */
     LQ_ISA_SSE2 = 1,   /* x86 SSE2, 4 float / 2 double lanes */
     LQ_ISA_AVX2 = 2,   /* x86 AVX2 + FMA, 8 float / 4 double lanes */
     LQ_ISA_AVX512 = 3, /* x86 AVX-512 F+VL+DQ+BW, 16 float / 8 double lanes */

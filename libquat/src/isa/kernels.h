@@ -90,4 +90,15 @@ extern const lq_kernels lq_kernels_avx2;
 extern const lq_kernels lq_kernels_avx512;
 extern const lq_kernels lq_kernels_neon;
 
+/* A kernel body whose flag arguments must be constants where it is used
+ * (so that its loops unroll and its branches fold): GCC's inliner stops
+ * inlining ordinary inline functions once a translation unit is large,
+ * and the scalar table holds every kernel of both precisions. Such a
+ * function must not call itself (GCC refuses to inline it then). */
+#if defined(__GNUC__)
+#  define LQ_ALWAYS_INLINE static inline __attribute__((always_inline))
+#else
+#  define LQ_ALWAYS_INLINE static inline
+#endif
+
 #endif /* LIBQUAT_ISA_KERNELS_H */

@@ -16,10 +16,10 @@
  *
  * Results are bit-identical to the scalar core (rotating by one q: to
  * its lq_mat3?_mul_vec3(lq_quat?_to_mat3(q), v), batch.h), except those of the
- * kernels in the #ifndef LQ_KERNELS_EXACT_ONLY section (slerp, from_euler,
+ * kernels after "polynomial kernels" below (slerp, from_euler,
  * double angular_distance, and in kernels_track.inc and
  * kernels_to_euler.inc sample_track and to_euler: polynomials for libm,
- * bounds in batch.h), which the scalar table therefore leaves out: every other kernel repeats the
+ * bounds in batch.h): every other kernel repeats the
  * scalar function's operations in its order and rounding (plain multiply
  * and add, no fused multiply-add; the ISA files are compiled without
  * floating-point contraction; SSE/AVX/NEON sqrt and divide are correctly
@@ -48,6 +48,16 @@
 #define KADD VOP(add)
 #define KSUB_ VOP(sub)
 #define KMUL VOP(mul)
+
+/* −x in the lanes of m, x elsewhere: the hemisphere and sign flips. One
+ * lane wide a select is a branch, and these signs are coin tosses for
+ * random input, so the width-1 shim multiplies by ±1 instead (VNEGIF;
+ * the same bits: the product by −1 is exact). */
+#ifdef VNEGIF
+#  define KNEGIF(m, x) VOP(negif)(m, x)
+#else
+#  define KNEGIF(m, x) VOP(sel)(m, VOP(neg)(x), x)
+#endif
 
 /* All lanes set in a mask of VW lanes. */
 #define KFULL ((VW) >= 32 ? ~0u : ((1u << (VW)) - 1u))
@@ -684,13 +694,11 @@ static void LOCAL(k_nlerp)(const R *a, size_t as, const R *b, size_t bs, const R
         M flip = VOP(lt)(dot, zero);
         M endpoint = VOP(mor)(VOP(eq)(tt, zero), VOP(eq)(tt, one));
         V u = KSUB_(one, tt);
-        bw = VOP(sel)(flip, VOP(neg)(bw), bw);
-        bx = VOP(sel)(flip, VOP(neg)(bx), bx);
-        by = VOP(sel)(flip, VOP(neg)(by), by);
-        bz = VOP(sel)(flip, VOP(neg)(bz), bz);
+        /* t·(−b) is (−t)·b bit for bit: flip t, one lane op instead of four. */
+        V tf = KNEGIF(flip, tt);
         if (VOP(bits)(endpoint) != 0 ||
-            !LOCAL(k_normalize_block)(rec, KADD(KMUL(u, aw), KMUL(tt, bw)), KADD(KMUL(u, ax), KMUL(tt, bx)),
-                                      KADD(KMUL(u, ay), KMUL(tt, by)), KADD(KMUL(u, az), KMUL(tt, bz)),
+            !LOCAL(k_normalize_block)(rec, KADD(KMUL(u, aw), KMUL(tf, bw)), KADD(KMUL(u, ax), KMUL(tf, bx)),
+                                      KADD(KMUL(u, ay), KMUL(tf, by)), KADD(KMUL(u, az), KMUL(tf, bz)),
                                       o + i * os, os)) {
             size_t j;
             for (j = i; j < i + VW; ++j)
@@ -781,8 +789,18 @@ static void LOCAL(k_to_mat4)(const R *q, size_t qs, R *o, size_t os, size_t n)
  * call, as the scalar function does per element) divides by its own sum.
  * points and proj are constants at each call, so the loops over rows
  * unroll and the matrix stays in registers. */
-static inline void LOCAL(k_transform_gen)(const M4 *t, const R *p, size_t ps, R *o, size_t os, size_t n, int points,
-                                          int proj)
+typedef void (*LOCAL(k_transform_fn))(const M4 *t, const R *p, size_t ps, R *o, size_t os, size_t n);
+
+/* The tail is one more block, run by `tail` (the caller's own wrapper,
+ * the same body with the same flags): the last VW elements again when
+ * out of place, else padded copies. Through the wrapper, not a call to
+ * itself, because an always-inlined function may not recurse (GCC
+ * refuses it unoptimised). Always inlined so that points and proj are
+ * constants and the row loops unroll: GCC stopped inlining it in the
+ * scalar table, which holds every kernel (measured 1.18 -> 2.67 ns per
+ * point). */
+LQ_ALWAYS_INLINE void LOCAL(k_transform_gen)(const M4 *t, const R *p, size_t ps, R *o, size_t os, size_t n,
+                                              int points, int proj, LOCAL(k_transform_fn) tail)
 {
     size_t i = 0;
     const int rows = proj ? 4 : 3;
@@ -807,23 +825,23 @@ static inline void LOCAL(k_transform_gen)(const M4 *t, const R *p, size_t ps, R 
         LOCAL(k_st3)(o + i * os, os, res[0], res[1], res[2]);
     }
     if (i < n && n >= VW && o != p) {
-        LOCAL(k_transform_gen)(t, p + (n - VW) * ps, ps, o + (n - VW) * os, os, VW, points, proj);
+        tail(t, p + (n - VW) * ps, ps, o + (n - VW) * os, os, VW);
     } else if (i < n) {
         R pb[3 * VW], ob[3 * VW];
         LOCAL(k_tail_in)(pb, p + i * ps, ps, 3, n - i);
-        LOCAL(k_transform_gen)(t, pb, 3, ob, 3, VW, points, proj);
+        tail(t, pb, 3, ob, 3, VW);
         LOCAL(k_tail_out)(o + i * os, os, 3, ob, n - i);
     }
 }
 
 static void LOCAL(k_transform_affine)(const M4 *t, const R *p, size_t ps, R *o, size_t os, size_t n)
 {
-    LOCAL(k_transform_gen)(t, p, ps, o, os, n, 1, 0);
+    LOCAL(k_transform_gen)(t, p, ps, o, os, n, 1, 0, LOCAL(k_transform_affine));
 }
 
 static void LOCAL(k_transform_proj)(const M4 *t, const R *p, size_t ps, R *o, size_t os, size_t n)
 {
-    LOCAL(k_transform_gen)(t, p, ps, o, os, n, 1, 1);
+    LOCAL(k_transform_gen)(t, p, ps, o, os, n, 1, 1, LOCAL(k_transform_proj));
 }
 
 static void LOCAL(k_transform_points)(const M4 *t, const R *p, size_t ps, R *o, size_t os, size_t n)
@@ -836,7 +854,7 @@ static void LOCAL(k_transform_points)(const M4 *t, const R *p, size_t ps, R *o, 
 
 static void LOCAL(k_transform_dirs)(const M4 *t, const R *p, size_t ps, R *o, size_t os, size_t n)
 {
-    LOCAL(k_transform_gen)(t, p, ps, o, os, n, 0, 0);
+    LOCAL(k_transform_gen)(t, p, ps, o, os, n, 0, 0, LOCAL(k_transform_dirs));
 }
 
 /* ---- matrix → quaternion, Shepperd's pivot per lane (lq_mat3?_to_quat) -- */
@@ -852,26 +870,27 @@ static inline void LOCAL(k_canonical_sign)(V *w, V *x, V *y, V *z)
                   VOP(mor)(VOP(lt)(*x, zero),
                            VOP(mand)(VOP(eq)(*x, zero),
                                      VOP(mor)(VOP(lt)(*y, zero), VOP(mand)(VOP(eq)(*y, zero), VOP(lt)(*z, zero)))))));
-    *w = KADD(VOP(sel)(flip, VOP(neg)(*w), *w), zero);
-    *x = KADD(VOP(sel)(flip, VOP(neg)(*x), *x), zero);
-    *y = KADD(VOP(sel)(flip, VOP(neg)(*y), *y), zero);
-    *z = KADD(VOP(sel)(flip, VOP(neg)(*z), *z), zero);
+    *w = KADD(KNEGIF(flip, *w), zero);
+    *x = KADD(KNEGIF(flip, *x), zero);
+    *y = KADD(KNEGIF(flip, *y), zero);
+    *z = KADD(KNEGIF(flip, *z), zero);
 }
 
-/* The scalar function's main path, for blocks whose entries all lie in
- * [−4, 4] (finite, so no rescaling): the four candidates, the pivot chosen
- * as the core chooses it (a later candidate wins only when strictly
- * greater), every lane's formula computed and blended in the same order,
+/* The scalar function's main path, for blocks whose squared entries sum
+ * to at most 16 (so all lie in [−4, 4]: no rescaling): the four
+ * candidates, the pivot chosen as the core chooses it (a later candidate
+ * wins only when strictly greater), every lane's formula computed and
+ * blended in the same order,
  * then normalize and the canonical sign, in the core's operations. Other
  * blocks go through the scalar core. */
 static void LOCAL(k_mat3_to_quat)(const R *mp, size_t ms, R *o, size_t os, size_t n)
 {
     size_t i = 0;
     const V one = VOP(set1)(RC(1.0)), half = VOP(set1)(RC(0.5));
-    const V four = VOP(set1)(RC(4.0)), mfour = VOP(set1)(RC(-4.0));
+    const V sixteen = VOP(set1)(RC(16.0));
     for (; i + VW <= n; i += VW) {
         const R *p = mp + i * ms;
-        V a[9], c1, c2, c3, ck, r, d, hr, swx, swy, swz, sxy, sxz, syz, w, x, y, z, nrm;
+        V a[9], sq, c1, c2, c3, ck, r, d, hr, swx, swy, swz, sxy, sxz, syz, w, x, y, z, nrm;
         M ok, p1, p2, p3;
         int e;
 #ifdef VM9
@@ -884,9 +903,17 @@ static void LOCAL(k_mat3_to_quat)(const R *mp, size_t ms, R *o, size_t os, size_
             VOP(ld4)(p + 4, ms, &a[4], &a[5], &a[6], &a[7]);
             a[8] = VOP(gather)(p + 8, ms);
         }
-        ok = VOP(mand)(VOP(le)(mfour, a[0]), VOP(le)(a[0], four));
+        /* Every entry lies in [−4, 4] where the computed Σ a² <= 16: each
+         * rounded partial sum (fused or not) is at least the rounded square
+         * of every entry in it, and the square of a number beyond 4 rounds
+         * above 16; NaN and infinity fail. A rotation has Σ a² = 3. Other
+         * matrices with entries in [−4, 4] go to the core as well, which
+         * gives the same result. One multiply-add per entry instead of two
+         * compares and two ands. */
+        sq = KMUL(a[0], a[0]);
         for (e = 1; e < 9; ++e)
-            ok = VOP(mand)(ok, VOP(mand)(VOP(le)(mfour, a[e]), VOP(le)(a[e], four)));
+            sq = VOP(fma)(a[e], a[e], sq);
+        ok = VOP(le)(sq, sixteen);
         if (VOP(bits)(ok) != KFULL) {
             KS(mat3_to_quat)(p, ms, o + i * os, os, VW);
             continue;
@@ -992,7 +1019,8 @@ static void LOCAL(k_make_continuous)(R *q, size_t qs, size_t n)
     }
 }
 
-#ifndef LQ_KERNELS_EXACT_ONLY
+/* ==== polynomial kernels (not bit-identical; bounds in batch.h) ==== */
+
 /* ---- slerp: the core's midpoint arc with polynomial atan and sin/cos -----
  *
  * Not bit-identical (batch.h states the bound, tests/simd checks it): the
@@ -1209,10 +1237,10 @@ static inline void LOCAL(k_slerp_gen)(const R *a, size_t as, const R *b, size_t 
         ok = VOP(mand)(ok, ok2);
         c = KADD(KADD(KADD(KMUL(aw, bw), KMUL(ax, bx)), KMUL(ay, by)), KMUL(az, bz));
         flip = shortest ? VOP(lt)(c, zero) : VOP(lt)(one, zero);
-        bw = VOP(sel)(flip, VOP(neg)(bw), bw);
-        bx = VOP(sel)(flip, VOP(neg)(bx), bx);
-        by = VOP(sel)(flip, VOP(neg)(by), by);
-        bz = VOP(sel)(flip, VOP(neg)(bz), bz);
+        bw = KNEGIF(flip, bw);
+        bx = KNEGIF(flip, bx);
+        by = KNEGIF(flip, by);
+        bz = KNEGIF(flip, bz);
         at0 = VOP(eq)(tt, zero);
         at1 = VOP(eq)(tt, one);
         /* arc(a, b, t) */
@@ -1230,7 +1258,7 @@ static inline void LOCAL(k_slerp_gen)(const R *a, size_t as, const R *b, size_t 
              * for unit a and b, proportional to cos(uα)·s + cos α·(sin(uα)
              * / sin α)·d': the two coefficients of k_arc_series, with no
              * atan, sin or cos on the way. Renormalised as in the core. */
-            const V cn = KMUL(VOP(sel)(flip, VOP(neg)(c), c), VOP(fnma)(half, nab2, VOP(set1)(RC(2.0))));
+            const V cn = KMUL(KNEGIF(flip, c), VOP(fnma)(half, nab2, VOP(set1)(RC(2.0))));
             V cosa, f, g, e, xf;
             arc_ok = VOP(mand)(arc_ok, VOP(le)(dn2, sn2));
             cosa = VOP(sqrt)(VOP(fma)(half, cn, half));
@@ -1321,6 +1349,7 @@ static inline void LOCAL(k_axis_q)(int axis, V c, V s, V *w, V *x, V *y, V *z)
     *z = axis == 2 ? s : zero;
 }
 
+#ifndef LQ_KERNELS_FROM_EULER_CORE
 static void LOCAL(k_from_euler)(const R *ang, size_t as, lq_euler conv, R *o, size_t os, size_t n)
 {
     size_t i = 0;
@@ -1366,6 +1395,7 @@ static void LOCAL(k_from_euler)(const R *ang, size_t as, lq_euler conv, R *o, si
         LOCAL(k_tail_out)(o + i * os, os, 4, ob, n - i);
     }
 }
+#endif /* LQ_KERNELS_FROM_EULER_CORE */
 #if !R_IS_FLOAT
 /* ---- angular distance, double (lq_quatd_angular_distance) ---------------
  * The core's formula, 2·atan2(|vec((a − b) ⊗ b̄)|, |a·b|) with a, b
@@ -1429,9 +1459,8 @@ static void LOCAL(k_angular_distance)(const R *a, size_t as, const R *b, size_t 
 #include "kernels_track.inc"
 #include "kernels_to_euler.inc"
 
-#endif /* LQ_KERNELS_EXACT_ONLY */
-
 #undef KADD
 #undef KSUB_
 #undef KMUL
+#undef KNEGIF
 #undef KFULL

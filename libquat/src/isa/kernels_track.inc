@@ -1,7 +1,7 @@
 /*
  * kernels_track.inc — sampling a keyframe track at n times
  * (lq_batch?_sample_track) with this ISA's interpolation kernels. Part of
- * kernels.inc's approximate section; compiled once per precision.
+ * kernels.inc's polynomial kernels; compiled once per precision.
  *
  * The samples go in chunks: for each sample the segment and its local
  * parameter u come from the scalar kernel's own search (track_common.inc,

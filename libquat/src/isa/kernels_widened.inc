@@ -4,7 +4,7 @@
  * batch kernel widens its inputs to double, runs this ISA's double SIMD
  * kernel on them and rounds the results to float. Included by
  * simd_table.inc, after both precision passes of kernels.inc (so the
- * static double kernels exist), in the SIMD tables only.
+ * static double kernels exist), in every table.
  *
  * angular_distance: lq_quatf_angular_distance converts to double and
  * calls lq_quatd_angular_distance; the double kernel is within 4ε_d·out of
@@ -12,8 +12,6 @@
  * one float ulp from it, where the double value lies that close to a
  * rounding boundary.
  */
-#ifndef LQ_KERNELS_EXACT_ONLY
-
 /* Elements per widened chunk: 5 KiB of doubles on the stack. */
 #define LQ_WIDEN_CHUNK 128
 
@@ -38,4 +36,3 @@ static void k_angular_distance_f(const float *a, size_t as, const float *b, size
 
 #undef LQ_WIDEN_CHUNK
 
-#endif /* LQ_KERNELS_EXACT_ONLY */

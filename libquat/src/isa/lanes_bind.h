@@ -13,6 +13,7 @@
 #undef VREC4
 #undef VREC3
 #undef VM9
+#undef VNEGIF
 
 #if R_IS_FLOAT
 #  define V lqf_v
@@ -32,6 +33,9 @@
 #  ifdef LQF_M9
 #    define VM9 1
 #  endif
+#  ifdef LQF_NEGIF
+#    define VNEGIF 1
+#  endif
 #else
 #  define V lqd_v
 #  define M lqd_m
@@ -46,5 +50,8 @@
 #  endif
 #  ifdef LQD_M9
 #    define VM9 1
+#  endif
+#  ifdef LQD_NEGIF
+#    define VNEGIF 1
 #  endif
 #endif

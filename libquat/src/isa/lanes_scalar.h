@@ -4,8 +4,10 @@
  * kernels.inc over it gives loops whose per-element body is inlined
  * plain C in the scalar core's order of operations (this file, like the
  * core, is compiled without floating-point contraction), so the scalar
- * table pays no call per element and stays bit-identical to the core.
- * Names and meanings as in lanes_sse2.h.
+ * table pays no call per element, and its exact kernels stay
+ * bit-identical to the core. A select is a branch here: the kernels use
+ * negif (a multiply by ±1) where the mask is a coin toss for random
+ * input. Names and meanings as in lanes_sse2.h.
  */
 #ifndef LIBQUAT_LANES_SCALAR_H
 #define LIBQUAT_LANES_SCALAR_H
@@ -20,6 +22,9 @@ typedef int lqf_m;
 typedef double lqd_v;
 typedef int lqd_m;
 #define LQD_W 1
+/* negif: −x where m, by a multiply, so one lane needs no branch (kernels.inc). */
+#define LQF_NEGIF 1
+#define LQD_NEGIF 1
 /* Plain stores need no alignment. */
 #define LQF_NT_ALIGN 4
 #define LQD_NT_ALIGN 8
@@ -45,6 +50,11 @@ typedef int lqd_m;
     static inline int P##mor(int a, int b) { return a | b; }                                          \
     static inline int P##mand(int a, int b) { return a & b; }                                         \
     static inline T P##sel(int m, T a, T b) { return m ? a : b; }                                     \
+    static inline T P##negif(int m, T x)                                                               \
+    {                                                                                                  \
+        static const T sign[2] = {1, -1};                                                              \
+        return x * sign[m];                                                                            \
+    }                                                                                                  \
     static inline unsigned P##bits(int m) { return (unsigned)m; }                                     \
     static inline int P##bad(T x) { return !(FABS(x) <= MAXV); }                                      \
     static inline void P##ld3(const T *p, T *x, T *y, T *z) { *x = p[0], *y = p[1], *z = p[2]; }       \

@@ -7,19 +7,10 @@
  */
 #include "kernels_widened.inc"
 
-/* The table that must equal the core bit for bit (the scalar one) keeps
- * the loops over the core (lq_ks_*) for the approximate kernels. */
-#ifdef LQ_KERNELS_EXACT_ONLY
-#  define k_sample_track_f lq_ks_sample_track_f
-#  define k_sample_track_d lq_ks_sample_track_d
-#  define k_to_euler_f lq_ks_to_euler_f
-#  define k_to_euler_d lq_ks_to_euler_d
-#  define k_slerp_f lq_ks_slerp_f
-#  define k_slerp_d lq_ks_slerp_d
+/* The scalar table's from_euler is the loop over the core (isa_scalar.c). */
+#ifdef LQ_KERNELS_FROM_EULER_CORE
 #  define k_from_euler_f lq_ks_from_euler_f
 #  define k_from_euler_d lq_ks_from_euler_d
-#  define k_angular_distance_f lq_ks_angular_distance_f
-#  define k_angular_distance_d lq_ks_angular_distance_d
 #endif
 
 #ifdef LQ_TABLE_CLEAR_UPPER
