@@ -21,8 +21,11 @@
 
 /* X(return type, name, parameter list, argument list) for one precision:
  * the argument list names the parameters in order, for wrappers that
- * forward a call (simd_table.inc). */
-#define LQ_KERNEL_OPS(X, R, Q, M4, CS3, S3, CS4, S4)                                                                  \
+ * forward a call (simd_table.inc). Two lists: the ops whose kernels hand
+ * nothing to a loop over the core (they call the core per element where
+ * a lane needs it), and the ops that also have such a loop, lq_ks_*
+ * (scalar_kernels.inc), which their kernels call for whole blocks. */
+#define LQ_KERNEL_OPS_OWN(X, R, Q, M4, CS3, S3, CS4, S4)                                                              \
     X(void, rotate, (Q q, const R *v, size_t vs, R *o, size_t os, size_t n), (q, v, vs, o, os, n))                    \
     X(void, rotate_each, (const R *q, size_t qs, const R *v, size_t vs, R *o, size_t os, size_t n),                   \
       (q, qs, v, vs, o, os, n))                                                                                       \
@@ -39,6 +42,9 @@
       (a, as, b, bs, t, o, os, n))                                                                                    \
     X(void, nlerp, (const R *a, size_t as, const R *b, size_t bs, const R *t, R *o, size_t os, size_t n),             \
       (a, as, b, bs, t, o, os, n))                                                                                    \
+    X(void, make_continuous, (R *q, size_t qs, size_t n), (q, qs, n))
+
+#define LQ_KERNEL_OPS_LOOPED(X, R, Q, M4, CS3, S3, CS4, S4)                                                           \
     X(void, sample_track,                                                                                             \
       (const R *kt, const R *keys, size_t nk, lq_track_interp method, const R *times, R *o, size_t os,                \
        size_t n),                                                                                                     \
@@ -49,13 +55,19 @@
     X(void, from_euler, (const R *a, size_t as, lq_euler conv, R *o, size_t os, size_t n), (a, as, conv, o, os, n))   \
     X(lq_status, to_euler, (const R *q, size_t qs, lq_euler conv, R *ang, size_t as, int *gimbal, size_t n),          \
       (q, qs, conv, ang, as, gimbal, n))                                                                              \
-    X(void, angular_distance, (const R *a, size_t as, const R *b, size_t bs, R *o, size_t n), (a, as, b, bs, o, n))   \
-    X(void, make_continuous, (R *q, size_t qs, size_t n), (q, qs, n))
+    X(void, angular_distance, (const R *a, size_t as, const R *b, size_t bs, R *o, size_t n), (a, as, b, bs, o, n))
 
-#define LQ_KERNEL_OPS_F(X) \
-    LQ_KERNEL_OPS(X, float, lq_quatf, lq_mat4f, lq_vec3f_csoa, lq_vec3f_soa, lq_quatf_csoa, lq_quatf_soa)
-#define LQ_KERNEL_OPS_D(X) \
-    LQ_KERNEL_OPS(X, double, lq_quatd, lq_mat4d, lq_vec3d_csoa, lq_vec3d_soa, lq_quatd_csoa, lq_quatd_soa)
+#define LQ_KERNEL_OPS(X, R, Q, M4, CS3, S3, CS4, S4)    \
+    LQ_KERNEL_OPS_OWN(X, R, Q, M4, CS3, S3, CS4, S4)    \
+    LQ_KERNEL_OPS_LOOPED(X, R, Q, M4, CS3, S3, CS4, S4)
+
+/* An op list (LQ_KERNEL_OPS or one of its parts) for float or double. */
+#define LQ_KERNEL_LIST_F(list, X) \
+    list(X, float, lq_quatf, lq_mat4f, lq_vec3f_csoa, lq_vec3f_soa, lq_quatf_csoa, lq_quatf_soa)
+#define LQ_KERNEL_LIST_D(list, X) \
+    list(X, double, lq_quatd, lq_mat4d, lq_vec3d_csoa, lq_vec3d_soa, lq_quatd_csoa, lq_quatd_soa)
+#define LQ_KERNEL_OPS_F(X) LQ_KERNEL_LIST_F(LQ_KERNEL_OPS, X)
+#define LQ_KERNEL_OPS_D(X) LQ_KERNEL_LIST_D(LQ_KERNEL_OPS, X)
 
 #define LQ_KERNEL_FIELD_(ret, name, params, args) ret(*name) params;
 typedef struct lq_kernels_f { LQ_KERNEL_OPS_F(LQ_KERNEL_FIELD_) } lq_kernels_f;
@@ -69,18 +81,13 @@ typedef struct lq_kernels {
     lq_kernels_d d;
 } lq_kernels;
 
-/* The scalar kernels (isa_scalar.c): loops over the scalar core. Every
- * table (the scalar one included) uses them for the ops kernels.inc has
- * no kernel for. */
+/* The loops over the core (scalar_kernels.inc, compiled in
+ * scalar_loops.c): the kernels of every ISA call them for the blocks they
+ * hand to the core, and the scalar table's from_euler is one. */
 #define LQ_KERNEL_PROTO_F_(ret, name, params, args) ret lq_ks_##name##_f params;
 #define LQ_KERNEL_PROTO_D_(ret, name, params, args) ret lq_ks_##name##_d params;
-LQ_KERNEL_OPS_F(LQ_KERNEL_PROTO_F_)
-LQ_KERNEL_OPS_D(LQ_KERNEL_PROTO_D_)
-
-/* Positional initialisers: kernel `name` of a table is the function
- * <prefix>_<name>_f / _d. */
-#define LQ_KERNEL_INIT_KS_F_(ret, name, params, args) lq_ks_##name##_f,
-#define LQ_KERNEL_INIT_KS_D_(ret, name, params, args) lq_ks_##name##_d,
+LQ_KERNEL_LIST_F(LQ_KERNEL_OPS_LOOPED, LQ_KERNEL_PROTO_F_)
+LQ_KERNEL_LIST_D(LQ_KERNEL_OPS_LOOPED, LQ_KERNEL_PROTO_D_)
 
 /* The tables. Those of ISAs not compiled into this build do not exist;
  * src/batch/dispatch.c knows which do from isa_config.h. */

@@ -1403,7 +1403,8 @@ static void LOCAL(k_from_euler)(const R *ang, size_t as, lq_euler conv, R *o, si
  * atan2 and a square root for the nested hypot (batch.h states the
  * bound). Blocks with a norm outside [smallest normal, max] go through the
  * scalar core. The float function runs in double in the core to keep its
- * small-angle accuracy, so float keeps the scalar kernel. */
+ * small-angle accuracy, so the float entry widens its inputs and runs
+ * this kernel (kernels_widened.inc). */
 static void LOCAL(k_angular_distance)(const R *a, size_t as, const R *b, size_t bs, R *o, size_t n)
 {
     size_t i = 0;

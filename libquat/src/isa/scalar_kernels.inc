@@ -1,128 +1,13 @@
 /*
- * scalar_kernels.inc — the scalar kernel of every batch op: a loop that
- * calls the scalar core function on each element. It is the reference
- * the SIMD kernels are tested against and the fallback entry of every
- * SIMD table. Compiled once per precision by isa_scalar.c.
+ * scalar_kernels.inc — loops that call the scalar core function on each
+ * element, for the ops whose kernels hand whole calls or blocks to the
+ * core (a block with a lane outside the kernel's range, an invalid Euler
+ * convention, a track of one key) and for the scalar table's
+ * from_euler. Compiled once per precision by scalar_loops.c, in one unit
+ * with the core.
  */
 #include "elem.inc"
 #include "track_common.inc"
-
-/* Rotating by one q is the matrix path: lq_quat?_to_mat3 once, then
- * lq_mat3?_mul_vec3 per vector (batch.h). */
-void KS(rotate)(Q q, const R *v, size_t vs, R *o, size_t os, size_t n)
-{
-    size_t i;
-    const M3 m = QF(to_mat3)(q);
-    for (i = 0; i < n; ++i)
-        LOCAL(st_v3)(o + i * os, M3F(mul_vec3)(m, LOCAL(ld_v3)(v + i * vs)));
-}
-
-void KS(rotate_each)(const R *q, size_t qs, const R *v, size_t vs, R *o, size_t os, size_t n)
-{
-    size_t i;
-    for (i = 0; i < n; ++i)
-        LOCAL(st_v3)(o + i * os, QF(rotate)(LOCAL(ld_q)(q + i * qs), LOCAL(ld_v3)(v + i * vs)));
-}
-
-void KS(rotate_soa)(Q q, CS3 v, S3 o, size_t n)
-{
-    size_t i;
-    const M3 m = QF(to_mat3)(q);
-    for (i = 0; i < n; ++i) {
-        V3 a, r;
-        a.x = v.x[i];
-        a.y = v.y[i];
-        a.z = v.z[i];
-        r = M3F(mul_vec3)(m, a);
-        o.x[i] = r.x;
-        o.y[i] = r.y;
-        o.z[i] = r.z;
-    }
-}
-
-void KS(rotate_each_soa)(CS4 q, CS3 v, S3 o, size_t n)
-{
-    size_t i;
-    for (i = 0; i < n; ++i) {
-        Q p = QF(make)(q.w[i], q.x[i], q.y[i], q.z[i]);
-        V3 a, r;
-        a.x = v.x[i];
-        a.y = v.y[i];
-        a.z = v.z[i];
-        r = QF(rotate)(p, a);
-        o.x[i] = r.x;
-        o.y[i] = r.y;
-        o.z[i] = r.z;
-    }
-}
-
-void KS(transform_points)(const M4 *t, const R *p, size_t ps, R *o, size_t os, size_t n)
-{
-    size_t i;
-    for (i = 0; i < n; ++i)
-        LOCAL(st_v3)(o + i * os, M4F(transform_point)(*t, LOCAL(ld_v3)(p + i * ps)));
-}
-
-void KS(transform_dirs)(const M4 *t, const R *p, size_t ps, R *o, size_t os, size_t n)
-{
-    size_t i;
-    for (i = 0; i < n; ++i)
-        LOCAL(st_v3)(o + i * os, M4F(transform_dir)(*t, LOCAL(ld_v3)(p + i * ps)));
-}
-
-void KS(mul)(const R *a, size_t as, const R *b, size_t bs, R *o, size_t os, size_t n)
-{
-    size_t i;
-    for (i = 0; i < n; ++i)
-        LOCAL(st_q)(o + i * os, QF(mul)(LOCAL(ld_q)(a + i * as), LOCAL(ld_q)(b + i * bs)));
-}
-
-void KS(mul_soa)(CS4 a, CS4 b, S4 o, size_t n)
-{
-    size_t i;
-    for (i = 0; i < n; ++i) {
-        Q r = QF(mul)(QF(make)(a.w[i], a.x[i], a.y[i], a.z[i]), QF(make)(b.w[i], b.x[i], b.y[i], b.z[i]));
-        o.w[i] = r.w;
-        o.x[i] = r.x;
-        o.y[i] = r.y;
-        o.z[i] = r.z;
-    }
-}
-
-void KS(conj)(const R *q, size_t qs, R *o, size_t os, size_t n)
-{
-    size_t i;
-    for (i = 0; i < n; ++i)
-        LOCAL(st_q)(o + i * os, QF(conj)(LOCAL(ld_q)(q + i * qs)));
-}
-
-void KS(inverse)(const R *q, size_t qs, R *o, size_t os, size_t n)
-{
-    size_t i;
-    for (i = 0; i < n; ++i)
-        LOCAL(st_q)(o + i * os, QF(inverse)(LOCAL(ld_q)(q + i * qs)));
-}
-
-void KS(normalize)(const R *q, size_t qs, R *o, size_t os, size_t n)
-{
-    size_t i;
-    for (i = 0; i < n; ++i)
-        LOCAL(st_q)(o + i * os, QF(normalize)(LOCAL(ld_q)(q + i * qs)));
-}
-
-void KS(slerp)(const R *a, size_t as, const R *b, size_t bs, const R *t, R *o, size_t os, size_t n)
-{
-    size_t i;
-    for (i = 0; i < n; ++i)
-        LOCAL(st_q)(o + i * os, QF(slerp)(LOCAL(ld_q)(a + i * as), LOCAL(ld_q)(b + i * bs), t[i]));
-}
-
-void KS(nlerp)(const R *a, size_t as, const R *b, size_t bs, const R *t, R *o, size_t os, size_t n)
-{
-    size_t i;
-    for (i = 0; i < n; ++i)
-        LOCAL(st_q)(o + i * os, QF(nlerp)(LOCAL(ld_q)(a + i * as), LOCAL(ld_q)(b + i * bs), t[i]));
-}
 
 void KS(sample_track)(const R *kt, const R *keys, size_t nk, lq_track_interp method, const R *times, R *o,
                       size_t os, size_t n)
@@ -236,14 +121,4 @@ void KS(angular_distance)(const R *a, size_t as, const R *b, size_t bs, R *o, si
     size_t i;
     for (i = 0; i < n; ++i)
         o[i] = QF(angular_distance)(LOCAL(ld_q)(a + i * as), LOCAL(ld_q)(b + i * bs));
-}
-
-void KS(make_continuous)(R *q, size_t qs, size_t n)
-{
-    size_t i;
-    for (i = 1; i < n; ++i) {
-        Q cur = LOCAL(ld_q)(q + i * qs);
-        if (QF(dot)(cur, LOCAL(ld_q)(q + (i - 1) * qs)) < RC(0.0))
-            LOCAL(st_q)(q + i * qs, QF(neg)(cur));
-    }
 }
