@@ -38,17 +38,27 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
 else()
     set(LQ_BENCH_NOVEC_FLAGS -fno-vectorize -fno-slp-vectorize)
 endif()
-add_library(lq_bench_peers_scalar SHARED ${_lq_peer_sources})
-target_compile_definitions(lq_bench_peers_scalar PRIVATE LQ_PEER_SCALAR_BUILD)
-set_target_properties(lq_bench_peers_scalar PROPERTIES
-    C_VISIBILITY_PRESET hidden CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-target_compile_options(lq_bench_peers_scalar PRIVATE ${LQ_BENCH_NOVEC_FLAGS})
-foreach(_peers lq_bench_peers lq_bench_peers_scalar)
+# Their scalar code a second time at libquat's own instruction set
+# (baseline x86-64, no -march, so no FMA and no VEX): "-base", which
+# separates the code from the instruction set (peer_api.h).
+set(LQ_BENCH_BASE_PEER_FLAGS -O3)
+foreach(_peers lq_bench_peers_scalar lq_bench_peers_base)
+    add_library(${_peers} SHARED ${_lq_peer_sources})
+    target_compile_definitions(${_peers} PRIVATE LQ_PEER_SCALAR_BUILD)
+    set_target_properties(${_peers} PROPERTIES
+        C_VISIBILITY_PRESET hidden CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+    target_compile_options(${_peers} PRIVATE ${LQ_BENCH_NOVEC_FLAGS})
+endforeach()
+target_compile_definitions(lq_bench_peers_base PRIVATE LQ_PEER_BASE_BUILD)
+foreach(_peers lq_bench_peers lq_bench_peers_scalar lq_bench_peers_base)
     target_include_directories(${_peers} PUBLIC peers)
     target_link_libraries(${_peers} PRIVATE Eigen3::Eigen glm::glm PkgConfig::CGLM m)
     set_target_properties(${_peers} PROPERTIES C_STANDARD 99 CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
-    target_compile_options(${_peers} PRIVATE ${LQ_BENCH_PEER_FLAGS} ${_lq_bench_warn})
+    target_compile_options(${_peers} PRIVATE ${_lq_bench_warn})
 endforeach()
+target_compile_options(lq_bench_peers PRIVATE ${LQ_BENCH_PEER_FLAGS})
+target_compile_options(lq_bench_peers_scalar PRIVATE ${LQ_BENCH_PEER_FLAGS})
+target_compile_options(lq_bench_peers_base PRIVATE ${LQ_BENCH_BASE_PEER_FLAGS})
 
 # ---- the benchmark harness -----------------------------------------------
 add_executable(lq_bench
@@ -56,7 +66,7 @@ add_executable(lq_bench
     harness/benchmarks.cpp
     harness/check_peers.cpp
     harness/inputs.cpp)
-target_link_libraries(lq_bench PRIVATE lq_bench_peers lq_bench_peers_scalar libquat::libquat benchmark::benchmark)
+target_link_libraries(lq_bench PRIVATE lq_bench_peers lq_bench_peers_scalar lq_bench_peers_base libquat::libquat benchmark::benchmark)
 set_target_properties(lq_bench PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 target_compile_options(lq_bench PRIVATE ${_lq_bench_warn})
 
@@ -72,7 +82,8 @@ endif()
 string(STRIP "${_lq_cflags}" _lq_cflags)
 string(REPLACE ";" " " _lq_peer_flags "${LQ_BENCH_PEER_FLAGS}")
 string(REPLACE ";" " " _lq_novec_flags "${LQ_BENCH_NOVEC_FLAGS}")
-set(LQ_BENCH_INFO_PEERS "${_lq_peer_flags} (the -scalar peers add ${_lq_novec_flags} and their own SIMD off: EIGEN_DONT_VECTORIZE, GLM_FORCE_PURE, cglm's __SSE__.. macros undefined)")
+string(REPLACE ";" " " _lq_base_flags "${LQ_BENCH_BASE_PEER_FLAGS}")
+set(LQ_BENCH_INFO_PEERS "${_lq_peer_flags} (the -scalar peers add ${_lq_novec_flags} and their own SIMD off: EIGEN_DONT_VECTORIZE, GLM_FORCE_PURE, cglm's __SSE__.. macros undefined; the -base peers are the -scalar code at ${_lq_base_flags} ${_lq_novec_flags}, no -march)")
 set(LQ_BENCH_INFO_LIBQUAT "${_lq_bt_name} (${_lq_cflags} -ffp-contract=off -fno-math-errno -fno-semantic-interposition; the scalar unit -fno-tree-slp-vectorize), no -march; the ISA files add their own -m flags, chosen at run time")
 set(LQ_BENCH_INFO_COMPILERS "${CMAKE_C_COMPILER_ID} ${CMAKE_C_COMPILER_VERSION}, ${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}")
 configure_file(harness/build_info.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/build_info.h @ONLY)

@@ -8,7 +8,9 @@ measured, the best peer (Eigen, GLM, cglm, the plain C loop) and its
 ns/element, ratio = best peer / best libquat (> 1: libquat is faster), the
 issue's target for that row (PASS/MISS), whether libquat's scalar ISA is no
 slower than the best peer's scalar code (the "-scalar" peers: the same
-peers built with the compiler's vectorisers off), and the fraction of the memory limit reached
+peers built with the compiler's vectorisers off) and than that code at
+libquat's own baseline instruction set (the "-base" peers), and the
+fraction of the memory limit reached
 (memcpy ns/element / best libquat ns/element). Times are medians over the
 repetitions, divided by n. Standard library only.
 """
@@ -21,6 +23,7 @@ OPS = ["rotate", "rotate_soa", "rotate_each", "mul", "mul_soa", "normalize", "sl
 ISAS = ["scalar", "sse2", "avx2", "avx512", "neon"]
 PEERS = ["eigen", "glm", "cglm", "c-loop"]
 SCALAR_PEERS = [q + "-scalar" for q in PEERS]
+BASE_PEERS = [q + "-base" for q in PEERS]
 
 # The issue's targets: (op, precision) -> list of (kind, bound, sizes or None
 # for every n). kind "ratio": best peer / best libquat >= bound; "mem":
@@ -37,6 +40,18 @@ TARGETS = {
     ("from_euler", "f"): [("ratio", 2.0, None)],
     ("rotate", "d"): [("ratio", 1.3, None)],
 }
+
+
+def compare_scalar(op, p, n, scalar, speers, misses):
+    """libquat's scalar ISA against the best of `speers` (name -> ns):
+    the cell for the table, and the row appended to `misses` when slower."""
+    if scalar is None or not speers:
+        return "—"
+    best = min(speers, key=speers.get)
+    if scalar <= speers[best]:
+        return "PASS"
+    misses.append("%s/%s n=%s (%.2f×)" % (op, p, fmt_n(n), scalar / speers[best]))
+    return "MISS (%.2f×)" % (scalar / speers[best])
 
 
 def load(path, field):
@@ -143,13 +158,16 @@ def main():
               "  moves (in + out) / best libquat, i.e. the fraction of the memory-bandwidth limit reached;\n"
               "  sse2→avx2 = SSE2 time / AVX2 time; scalar≤peer: libquat's scalar ISA no slower than the\n"
               "  best peer's scalar code (the peers built with their vectorisers and their own SIMD off,\n"
-              "  \"-scalar\"; the factor is libquat scalar / that peer). Targets (issue): rotate ≥3× at 1e3 and ≥85% mem at 1e7, rotate_each ≥2×,\n"
+              "  \"-scalar\"; the factor is libquat scalar / that peer); scalar≤base: the same against that code\n"
+              "  built for the baseline x86-64 libquat's scalar ISA runs on (no FMA, no VEX; \"-base\"). Targets (issue): rotate ≥3× at 1e3 and ≥85% mem at 1e7, rotate_each ≥2×,\n"
               "  mul ≥1.5×, mul_soa ≥2.5×, slerp ≥8×, nlerp ≥3×, to_mat3/normalize/from_euler ≥2×,\n"
               "  double rotate ≥1.3× (float unless noted, every n unless noted). — : not measured / none.\n\n")
 
     headers = ["op", "p", "n"] + isas + ["best peer", "peer ns", "ratio", "target", "scalar≤peer",
+                                          "scalar≤base",
                                           "memcpy ns", "mem", "sse2→avx2"]
     rows, peer_rows, misses, soa_notes, scalar_misses, avx2_lines = [], [], [], [], [], []
+    base_misses = []
     for op in OPS:
         for p in ("f", "d"):
             for n in sizes:
@@ -176,20 +194,20 @@ def main():
                     a2 = judge(op, p, n, r2, mem / lq["avx2"] if mem is not None else None)
                     avx2_lines += ["%s/%s n=%s %.2f× %s" % (op, p, fmt_n(n), r2, v) for v in a2]
                 scalar = lq.get("scalar")
-                scalar_ok = "—"
-                if scalar is not None and best_speer:
-                    scalar_ok = "PASS" if scalar <= speers[best_speer] else "MISS (%.2f×)" % (scalar / speers[best_speer])
-                    if scalar > speers[best_speer]:
-                        scalar_misses.append("%s/%s n=%s (%.2f×)" % (op, p, fmt_n(n), scalar / speers[best_speer]))
+                scalar_ok = compare_scalar(op, p, n, scalar, speers, scalar_misses)
+                bpeers = {q: t.get("peer/%s/%s/%s/%d" % (q, op, p, n)) for q in BASE_PEERS}
+                bpeers = {q: v / n for q, v in bpeers.items() if v is not None}
+                base_ok = compare_scalar(op, p, n, scalar, bpeers, base_misses)
                 sse_avx = "—"
                 if lq.get("sse2") and lq.get("avx2"):
                     sse_avx = "%.2f" % (lq["sse2"] / lq["avx2"])
                 rows.append([op, p, fmt_n(n)] + [fmt_ns(lq[i]) for i in isas] + [
                     best_peer or "—", fmt_ns(peers.get(best_peer)) if best_peer else "—",
-                    "%.2f" % ratio if ratio is not None else "—", ", ".join(verdicts) or "—", scalar_ok,
+                    "%.2f" % ratio if ratio is not None else "—", ", ".join(verdicts) or "—", scalar_ok, base_ok,
                     fmt_ns(mem), "%.0f%%" % (100 * frac) if frac is not None else "—", sse_avx])
                 peer_rows.append([op, p, fmt_n(n)] + [fmt_ns(peers.get(q)) for q in PEERS] + [fmt_ns(best_lq)] +
-                                 [fmt_ns(speers.get(q)) for q in SCALAR_PEERS] + [fmt_ns(scalar)])
+                                 [fmt_ns(speers.get(q)) for q in SCALAR_PEERS] + [fmt_ns(scalar)] +
+                                 [fmt_ns(bpeers.get(q)) for q in BASE_PEERS])
                 if op in ("mul_soa", "rotate_soa"):
                     aos = op.replace("_soa", "")
                     aos_peers = [t.get("peer/%s/%s/%s/%d" % (q, aos, p, n)) for q in PEERS]
@@ -201,8 +219,8 @@ def main():
                                                                             fmt_ns(min(aos_peers))))
     render(rows, headers, out)
     out.write("\nPeers, ns per element (best libquat for reference), then the peers' scalar code beside\n"
-              "libquat's scalar ISA\n")
-    render(peer_rows, ["op", "p", "n"] + PEERS + ["libquat"] + SCALAR_PEERS + ["lq scalar"], out)
+              "libquat's scalar ISA, then that code at the baseline instruction set\n")
+    render(peer_rows, ["op", "p", "n"] + PEERS + ["libquat"] + SCALAR_PEERS + ["lq scalar"] + BASE_PEERS, out)
     if soa_notes:
         out.write("\nSoA rows are compared above with the plain C SoA loop (no other peer has SoA forms);\n")
         for s in soa_notes:
@@ -213,6 +231,8 @@ def main():
                   % "; ".join(avx2_lines))
     out.write("Scalar path slower than the best peer's scalar code: %s\n"
               % ("none" if not scalar_misses else "; ".join(scalar_misses)))
+    out.write("Scalar path slower than that code at the same (baseline) instruction set: %s\n"
+              % ("none" if not base_misses else "; ".join(base_misses)))
 
 
 if __name__ == "__main__":

@@ -115,9 +115,10 @@ template <typename T> void register_group(Op op, std::size_t n, bool with_peers)
 
 template <> int peers<float>(const Peer<float> *out[kMaxPeers])
 {
-    const Peer<float> *all[kMaxPeers] = {lq_peer_plainc_f(),        lq_peer_eigen_f(),       lq_peer_glm_f(),
-                                         lq_peer_cglm_f(),          lq_peer_plainc_scalar_f(), lq_peer_eigen_scalar_f(),
-                                         lq_peer_glm_scalar_f(),    lq_peer_cglm_scalar_f()};
+    const Peer<float> *all[kMaxPeers] = {
+        lq_peer_plainc_f(),        lq_peer_eigen_f(),        lq_peer_glm_f(),        lq_peer_cglm_f(),
+        lq_peer_plainc_scalar_f(), lq_peer_eigen_scalar_f(), lq_peer_glm_scalar_f(), lq_peer_cglm_scalar_f(),
+        lq_peer_plainc_base_f(),   lq_peer_eigen_base_f(),   lq_peer_glm_base_f(),   lq_peer_cglm_base_f()};
     int k = 0;
     for (const Peer<float> *p : all)
         if (p)
@@ -127,9 +128,10 @@ template <> int peers<float>(const Peer<float> *out[kMaxPeers])
 
 template <> int peers<double>(const Peer<double> *out[kMaxPeers])
 {
-    const Peer<double> *all[kMaxPeers] = {lq_peer_plainc_d(),        lq_peer_eigen_d(),       lq_peer_glm_d(),
-                                          lq_peer_cglm_d(),          lq_peer_plainc_scalar_d(), lq_peer_eigen_scalar_d(),
-                                          lq_peer_glm_scalar_d(),    lq_peer_cglm_scalar_d()};
+    const Peer<double> *all[kMaxPeers] = {
+        lq_peer_plainc_d(),        lq_peer_eigen_d(),        lq_peer_glm_d(),        lq_peer_cglm_d(),
+        lq_peer_plainc_scalar_d(), lq_peer_eigen_scalar_d(), lq_peer_glm_scalar_d(), lq_peer_cglm_scalar_d(),
+        lq_peer_plainc_base_d(),   lq_peer_eigen_base_d(),   lq_peer_glm_base_d(),   lq_peer_cglm_base_d()};
     int k = 0;
     for (const Peer<double> *p : all)
         if (p)

@@ -20,9 +20,10 @@ template <typename T> using Peer = typename PeerOf<T>::type;
 
 // The peers in benchmark order: the plain C loop first (libquat's layout),
 // then the x, y, z, w / column-major ones (see inputs.h), then the same
-// four built with the vectorisers off ("-scalar", peer_api.h). A peer
-// without precision T is left out.
-constexpr int kMaxPeers = 8;
+// four built with the vectorisers off ("-scalar", peer_api.h), then those
+// at the baseline instruction set ("-base"). A peer without precision T is
+// left out.
+constexpr int kMaxPeers = 12;
 template <typename T> int peers(const Peer<T> *out[kMaxPeers]);
 
 template <typename P> QuatLayout quat_layout(const P &p)

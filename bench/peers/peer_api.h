@@ -63,19 +63,30 @@ extern "C" {
 LQ_BENCH_PEER_TABLE(float, f)
 LQ_BENCH_PEER_TABLE(double, d)
 
-/* Each peer file is compiled twice (bench/CMakeLists.txt): as its users
- * build it, auto-vectorised, into a static library, and with the
- * compiler's vectorisers off (LQ_PEER_SCALAR_BUILD) into a shared library
- * of hidden symbols, so the two builds' inline and template code cannot
- * mix. The second is each peer's scalar code: its own SIMD paths off too
- * (EIGEN_DONT_VECTORIZE; GLM_FORCE_PURE; cglm, which has no switch and
- * picks SSE/AVX from the compiler's __SSE__ ... __AVX2__ macros, with
- * those macros undefined before its headers), so a peer's product or
- * normalize is its plain C code, as libquat's scalar ISA is. Still built
- * -march=x86-64-v3, so the compiler may contract it into scalar fused
- * multiply-adds. What libquat's scalar path is compared with. Its entry
- * points end in _scalar_f / _scalar_d, its names in "-scalar". */
-#ifdef LQ_PEER_SCALAR_BUILD
+/* Each peer file is compiled three times (bench/CMakeLists.txt):
+ * - as its users build it, auto-vectorised, into a static library;
+ * - with the compiler's vectorisers off (LQ_PEER_SCALAR_BUILD) into a
+ *   shared library of hidden symbols, so the builds' inline and template
+ *   code cannot mix. This is each peer's scalar code: its own SIMD paths
+ *   off too (EIGEN_DONT_VECTORIZE; GLM_FORCE_PURE; cglm, which has no
+ *   switch and picks SSE/AVX from the compiler's __SSE__ ... __AVX2__
+ *   macros, with those macros undefined before its headers), so a peer's
+ *   product or normalize is its plain C code, as libquat's scalar ISA is.
+ *   Still built -march=x86-64-v3, so the compiler may contract it into
+ *   scalar fused multiply-adds and use three-operand VEX forms. What
+ *   libquat's scalar path is compared with. Entry points end in
+ *   _scalar_f / _scalar_d, names in "-scalar";
+ * - the same scalar code at libquat's own instruction set, baseline
+ *   x86-64 without -march (LQ_PEER_BASE_BUILD as well), into a third
+ *   such library: the comparison that separates the code from the
+ *   instruction set, since libquat's scalar ISA runs on every x86-64 CPU
+ *   and so has neither fused multiply-add nor VEX. Entry points end in
+ *   _base_f / _base_d, names in "-base". */
+#if defined(LQ_PEER_BASE_BUILD)
+#  define LQ_PEER_ENTRY(lib, sfx) lq_peer_##lib##_base_##sfx
+#  define LQ_PEER_NAME(s) s "-base"
+#  define LQ_PEER_API __attribute__((visibility("default")))
+#elif defined(LQ_PEER_SCALAR_BUILD)
 #  define LQ_PEER_ENTRY(lib, sfx) lq_peer_##lib##_scalar_##sfx
 #  define LQ_PEER_NAME(s) s "-scalar"
 #  define LQ_PEER_API __attribute__((visibility("default")))
@@ -102,6 +113,14 @@ const lq_peer_f *lq_peer_cglm_scalar_f(void);
 const lq_peer_d *lq_peer_cglm_scalar_d(void);
 const lq_peer_f *lq_peer_plainc_scalar_f(void);
 const lq_peer_d *lq_peer_plainc_scalar_d(void);
+const lq_peer_f *lq_peer_eigen_base_f(void);
+const lq_peer_d *lq_peer_eigen_base_d(void);
+const lq_peer_f *lq_peer_glm_base_f(void);
+const lq_peer_d *lq_peer_glm_base_d(void);
+const lq_peer_f *lq_peer_cglm_base_f(void);
+const lq_peer_d *lq_peer_cglm_base_d(void);
+const lq_peer_f *lq_peer_plainc_base_f(void);
+const lq_peer_d *lq_peer_plainc_base_d(void);
 
 #ifdef __cplusplus
 }
