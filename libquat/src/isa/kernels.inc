@@ -1435,12 +1435,12 @@ static void LOCAL(k_angular_distance)(const R *a, size_t as, const R *b, size_t 
         py = KADD(KADD(KSUB_(KMUL(dw, by), KMUL(dx, bz)), KMUL(dy, bw)), KMUL(dz, bx));
         pz = KADD(KSUB_(KADD(KMUL(dw, bz), KMUL(dx, by)), KMUL(dy, bx)), KMUL(dz, bw));
         vn = VOP(sqrt)(KADD(KADD(KMUL(px, px), KMUL(py, py)), KMUL(pz, pz)));
-        ac = VOP(sel)(VOP(lt)(c, zero), VOP(neg)(c), c);
+        ac = VOP(abs)(c);
         /* atan2(vn, ac) for vn, ac >= 0: atan(vn/ac) up to 1, else
          * π/2 − atan(ac/vn). */
         low = VOP(le)(vn, ac);
-        lo = VOP(sel)(low, vn, ac);
-        hi = VOP(sel)(low, ac, vn);
+        lo = VOP(min)(vn, ac);
+        hi = VOP(max)(vn, ac);
         r = LOCAL(k_atan01)(VOP(div)(lo, hi));
         r = VOP(sel)(low, r, KADD(KSUB_(half_pi, r), half_pi_lo));
         VOP(storeu)(o + i, KMUL(two, r));

@@ -27,16 +27,9 @@ static inline R LOCAL(k_euler_tol)(void)
 #endif
 }
 
-/* |x| as a select (the shims have no sign-bit operations). */
-static inline V LOCAL(k_abs)(V x)
-{
-    return VOP(sel)(VOP(lt)(x, VOP(set1)(RC(0.0))), VOP(neg)(x), x);
-}
-
 /* atan2(y, x) for finite x, y: the octant reduction to atan01, then the
- * quadrant from the signs. A zero y takes the sign of +0 (so −0 against a
- * negative x gives +π where libm gives −π: the same angle mod 2π, which
- * is all the wrap below keeps); (0, 0) gives 0. */
+ * quadrant from the signs, the sign of y's included (so a zero y gives
+ * ±0 or ±π as libm does); (0, 0) gives ±0. */
 static inline V LOCAL(k_atan2)(V y, V x)
 {
     const V zero = VOP(set1)(RC(0.0));
@@ -47,14 +40,13 @@ static inline V LOCAL(k_atan2)(V y, V x)
     const V half_pi = VOP(set1)(1.57079632679489661923), half_pi_lo = VOP(set1)(6.123233995736766036e-17);
     const V pi = VOP(set1)(3.14159265358979323846), pi_lo = VOP(set1)(1.2246467991473532072e-16);
 #endif
-    const V ay = LOCAL(k_abs)(y), ax = LOCAL(k_abs)(x);
-    const M low = VOP(le)(ay, ax);
-    const V lo = VOP(sel)(low, ay, ax), hi = VOP(sel)(low, ax, ay);
+    const V ay = VOP(abs)(y), ax = VOP(abs)(x);
+    const V lo = VOP(min)(ay, ax), hi = VOP(max)(ay, ax);
     const M both_zero = VOP(eq)(hi, zero);
     V r = LOCAL(k_atan01)(VOP(sel)(both_zero, zero, VOP(div)(lo, VOP(sel)(both_zero, VOP(set1)(RC(1.0)), hi))));
-    r = VOP(sel)(low, r, KADD(KSUB_(half_pi, r), half_pi_lo));
+    r = VOP(sel)(VOP(le)(ay, ax), r, KADD(KSUB_(half_pi, r), half_pi_lo));
     r = VOP(sel)(VOP(lt)(x, zero), KADD(KSUB_(pi, r), pi_lo), r);
-    return VOP(sel)(VOP(lt)(y, zero), VOP(neg)(r), r);
+    return VOP(xorsign)(r, y);
 }
 
 /* The core's wrap into (−π, π] (fl(2π) = 2 fl(π); −π → π; −0 → +0). */
@@ -93,8 +85,8 @@ static inline int LOCAL(k_extract)(V w, V x, V y, V z, int i, int j, int k, int 
         d = KSUB_(et, comp[i]);
     }
     theta = KMUL(two, LOCAL(k_atan2)(VOP(sqrt)(KADD(KMUL(c, c), KMUL(d, d))), VOP(sqrt)(KADD(KMUL(a, a), KMUL(b, b)))));
-    near = VOP(mor)(VOP(le)(LOCAL(k_abs)(KSUB_(theta, tol)), margin),
-                    VOP(le)(LOCAL(k_abs)(KSUB_(theta, KSUB_(pi, tol))), margin));
+    near = VOP(mor)(VOP(le)(VOP(abs)(KSUB_(theta, tol)), margin),
+                    VOP(le)(VOP(abs)(KSUB_(theta, KSUB_(pi, tol))), margin));
     if (VOP(bits)(near))
         return 0;
     hs = LOCAL(k_atan2)(b, a);

@@ -48,6 +48,10 @@ static inline lqf_v lqf_mul(lqf_v a, lqf_v b) { return _mm256_mul_ps(a, b); }
 static inline lqf_v lqf_div(lqf_v a, lqf_v b) { return _mm256_div_ps(a, b); }
 static inline lqf_v lqf_sqrt(lqf_v a) { return _mm256_sqrt_ps(a); }
 static inline lqf_v lqf_neg(lqf_v a) { return _mm256_xor_ps(a, _mm256_set1_ps(-0.0f)); }
+static inline lqf_v lqf_abs(lqf_v a) { return _mm256_andnot_ps(_mm256_set1_ps(-0.0f), a); }
+static inline lqf_v lqf_xorsign(lqf_v a, lqf_v b) { return _mm256_xor_ps(a, _mm256_and_ps(b, _mm256_set1_ps(-0.0f))); }
+static inline lqf_v lqf_min(lqf_v a, lqf_v b) { return _mm256_min_ps(a, b); }
+static inline lqf_v lqf_max(lqf_v a, lqf_v b) { return _mm256_max_ps(a, b); }
 static inline lqf_v lqf_fma(lqf_v a, lqf_v b, lqf_v c) { return _mm256_fmadd_ps(a, b, c); }
 static inline lqf_v lqf_fms(lqf_v a, lqf_v b, lqf_v c) { return _mm256_fmsub_ps(a, b, c); }
 static inline lqf_v lqf_fnma(lqf_v a, lqf_v b, lqf_v c) { return _mm256_fnmadd_ps(a, b, c); }
@@ -91,6 +95,10 @@ static inline lqd_v lqd_mul(lqd_v a, lqd_v b) { return _mm256_mul_pd(a, b); }
 static inline lqd_v lqd_div(lqd_v a, lqd_v b) { return _mm256_div_pd(a, b); }
 static inline lqd_v lqd_sqrt(lqd_v a) { return _mm256_sqrt_pd(a); }
 static inline lqd_v lqd_neg(lqd_v a) { return _mm256_xor_pd(a, _mm256_set1_pd(-0.0)); }
+static inline lqd_v lqd_abs(lqd_v a) { return _mm256_andnot_pd(_mm256_set1_pd(-0.0), a); }
+static inline lqd_v lqd_xorsign(lqd_v a, lqd_v b) { return _mm256_xor_pd(a, _mm256_and_pd(b, _mm256_set1_pd(-0.0))); }
+static inline lqd_v lqd_min(lqd_v a, lqd_v b) { return _mm256_min_pd(a, b); }
+static inline lqd_v lqd_max(lqd_v a, lqd_v b) { return _mm256_max_pd(a, b); }
 static inline lqd_v lqd_fma(lqd_v a, lqd_v b, lqd_v c) { return _mm256_fmadd_pd(a, b, c); }
 static inline lqd_v lqd_fms(lqd_v a, lqd_v b, lqd_v c) { return _mm256_fmsub_pd(a, b, c); }
 static inline lqd_v lqd_fnma(lqd_v a, lqd_v b, lqd_v c) { return _mm256_fnmadd_pd(a, b, c); }

@@ -70,6 +70,10 @@ static inline lqf_v lqf_mul(lqf_v a, lqf_v b) { return _mm512_mul_ps(a, b); }
 static inline lqf_v lqf_div(lqf_v a, lqf_v b) { return _mm512_div_ps(a, b); }
 static inline lqf_v lqf_sqrt(lqf_v a) { return _mm512_sqrt_ps(a); }
 static inline lqf_v lqf_neg(lqf_v a) { return _mm512_xor_ps(a, _mm512_set1_ps(-0.0f)); }
+static inline lqf_v lqf_abs(lqf_v a) { return _mm512_andnot_ps(_mm512_set1_ps(-0.0f), a); }
+static inline lqf_v lqf_xorsign(lqf_v a, lqf_v b) { return _mm512_xor_ps(a, _mm512_and_ps(b, _mm512_set1_ps(-0.0f))); }
+static inline lqf_v lqf_min(lqf_v a, lqf_v b) { return _mm512_min_ps(a, b); }
+static inline lqf_v lqf_max(lqf_v a, lqf_v b) { return _mm512_max_ps(a, b); }
 static inline lqf_v lqf_fma(lqf_v a, lqf_v b, lqf_v c) { return _mm512_fmadd_ps(a, b, c); }
 static inline lqf_v lqf_fms(lqf_v a, lqf_v b, lqf_v c) { return _mm512_fmsub_ps(a, b, c); }
 static inline lqf_v lqf_fnma(lqf_v a, lqf_v b, lqf_v c) { return _mm512_fnmadd_ps(a, b, c); }
@@ -122,6 +126,10 @@ static inline lqd_v lqd_mul(lqd_v a, lqd_v b) { return _mm512_mul_pd(a, b); }
 static inline lqd_v lqd_div(lqd_v a, lqd_v b) { return _mm512_div_pd(a, b); }
 static inline lqd_v lqd_sqrt(lqd_v a) { return _mm512_sqrt_pd(a); }
 static inline lqd_v lqd_neg(lqd_v a) { return _mm512_xor_pd(a, _mm512_set1_pd(-0.0)); }
+static inline lqd_v lqd_abs(lqd_v a) { return _mm512_andnot_pd(_mm512_set1_pd(-0.0), a); }
+static inline lqd_v lqd_xorsign(lqd_v a, lqd_v b) { return _mm512_xor_pd(a, _mm512_and_pd(b, _mm512_set1_pd(-0.0))); }
+static inline lqd_v lqd_min(lqd_v a, lqd_v b) { return _mm512_min_pd(a, b); }
+static inline lqd_v lqd_max(lqd_v a, lqd_v b) { return _mm512_max_pd(a, b); }
 static inline lqd_v lqd_fma(lqd_v a, lqd_v b, lqd_v c) { return _mm512_fmadd_pd(a, b, c); }
 static inline lqd_v lqd_fms(lqd_v a, lqd_v b, lqd_v c) { return _mm512_fmsub_pd(a, b, c); }
 static inline lqd_v lqd_fnma(lqd_v a, lqd_v b, lqd_v c) { return _mm512_fnmadd_pd(a, b, c); }

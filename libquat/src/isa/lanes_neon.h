@@ -49,6 +49,14 @@ static inline lqf_v lqf_mul(lqf_v a, lqf_v b) { return vmulq_f32(a, b); }
 static inline lqf_v lqf_div(lqf_v a, lqf_v b) { return vdivq_f32(a, b); }
 static inline lqf_v lqf_sqrt(lqf_v a) { return vsqrtq_f32(a); }
 static inline lqf_v lqf_neg(lqf_v a) { return vnegq_f32(a); }
+static inline lqf_v lqf_abs(lqf_v a) { return vabsq_f32(a); }
+static inline lqf_v lqf_xorsign(lqf_v a, lqf_v b)
+{
+    return vreinterpretq_f32_u32(
+        veorq_u32(vreinterpretq_u32_f32(a), vandq_u32(vreinterpretq_u32_f32(b), vdupq_n_u32(0x80000000u))));
+}
+static inline lqf_v lqf_min(lqf_v a, lqf_v b) { return vminq_f32(a, b); }
+static inline lqf_v lqf_max(lqf_v a, lqf_v b) { return vmaxq_f32(a, b); }
 static inline lqf_v lqf_fma(lqf_v a, lqf_v b, lqf_v c) { return vfmaq_f32(c, a, b); }
 static inline lqf_v lqf_fms(lqf_v a, lqf_v b, lqf_v c) { return vnegq_f32(vfmsq_f32(c, a, b)); }
 static inline lqf_v lqf_fnma(lqf_v a, lqf_v b, lqf_v c) { return vfmsq_f32(c, a, b); }
@@ -92,6 +100,14 @@ static inline lqd_v lqd_mul(lqd_v a, lqd_v b) { return vmulq_f64(a, b); }
 static inline lqd_v lqd_div(lqd_v a, lqd_v b) { return vdivq_f64(a, b); }
 static inline lqd_v lqd_sqrt(lqd_v a) { return vsqrtq_f64(a); }
 static inline lqd_v lqd_neg(lqd_v a) { return vnegq_f64(a); }
+static inline lqd_v lqd_abs(lqd_v a) { return vabsq_f64(a); }
+static inline lqd_v lqd_xorsign(lqd_v a, lqd_v b)
+{
+    return vreinterpretq_f64_u64(veorq_u64(vreinterpretq_u64_f64(a),
+                                           vandq_u64(vreinterpretq_u64_f64(b), vdupq_n_u64(0x8000000000000000u))));
+}
+static inline lqd_v lqd_min(lqd_v a, lqd_v b) { return vminq_f64(a, b); }
+static inline lqd_v lqd_max(lqd_v a, lqd_v b) { return vmaxq_f64(a, b); }
 static inline lqd_v lqd_fma(lqd_v a, lqd_v b, lqd_v c) { return vfmaq_f64(c, a, b); }
 static inline lqd_v lqd_fms(lqd_v a, lqd_v b, lqd_v c) { return vnegq_f64(vfmsq_f64(c, a, b)); }
 static inline lqd_v lqd_fnma(lqd_v a, lqd_v b, lqd_v c) { return vfmsq_f64(c, a, b); }

@@ -29,7 +29,7 @@ typedef int lqd_m;
 #define LQF_NT_ALIGN 4
 #define LQD_NT_ALIGN 8
 
-#define LQ_SCALAR_LANES_(T, P, MAXV, SQRT, FABS)                                                        \
+#define LQ_SCALAR_LANES_(T, P, MAXV, SQRT, FABS, COPYSIGN)                                                        \
     static inline T P##set1(T x) { return x; }                                                        \
     static inline T P##loadu(const T *p) { return *p; }                                               \
     static inline void P##storeu(T *p, T v) { *p = v; }                                               \
@@ -41,6 +41,10 @@ typedef int lqd_m;
     static inline T P##div(T a, T b) { return a / b; }                                                \
     static inline T P##sqrt(T a) { return SQRT(a); }                                                  \
     static inline T P##neg(T a) { return -a; }                                                        \
+    static inline T P##abs(T a) { return FABS(a); }                                                   \
+    static inline T P##xorsign(T a, T b) { return a * COPYSIGN((T)1, b); }                            \
+    static inline T P##min(T a, T b) { return a < b ? a : b; }                                        \
+    static inline T P##max(T a, T b) { return a > b ? a : b; }                                        \
     static inline T P##fma(T a, T b, T c) { return a * b + c; }                                       \
     static inline T P##fms(T a, T b, T c) { return a * b - c; }                                       \
     static inline T P##fnma(T a, T b, T c) { return c - a * b; }                                      \
@@ -72,8 +76,8 @@ typedef int lqd_m;
     }                                                                                                  \
     static inline void P##fence(void) {}
 
-LQ_SCALAR_LANES_(float, lqf_, FLT_MAX, sqrtf, fabsf)
-LQ_SCALAR_LANES_(double, lqd_, DBL_MAX, sqrt, fabs)
+LQ_SCALAR_LANES_(float, lqf_, FLT_MAX, sqrtf, fabsf, copysignf)
+LQ_SCALAR_LANES_(double, lqd_, DBL_MAX, sqrt, fabs, copysign)
 
 #undef LQ_SCALAR_LANES_
 

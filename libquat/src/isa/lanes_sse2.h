@@ -7,6 +7,11 @@
  *   set1 loadu storeu    broadcast, unaligned load and store
  *   gather scatter       lanes p[0], p[s], ..., p[(W−1)s] (s = 1: loadu)
  *   add sub mul div sqrt neg
+ *   abs                  |a| (the sign bit cleared)
+ *   xorsign(a, b)        a with its sign flipped where b's sign bit is set
+ *                        (copysign(a, b) for a >= +0)
+ *   min max              the smaller / larger of a and b, for numbers
+ *                        (with a NaN operand the result differs by ISA)
  *   fma(a,b,c) = a·b + c, fms = a·b − c, fnma = c − a·b (fused where the
  *                        ISA has FMA; SSE2 has not: two roundings)
  *   lt le eq             ordered compares (false for NaN)
@@ -63,6 +68,10 @@ static inline lqf_v lqf_mul(lqf_v a, lqf_v b) { return _mm_mul_ps(a, b); }
 static inline lqf_v lqf_div(lqf_v a, lqf_v b) { return _mm_div_ps(a, b); }
 static inline lqf_v lqf_sqrt(lqf_v a) { return _mm_sqrt_ps(a); }
 static inline lqf_v lqf_neg(lqf_v a) { return _mm_xor_ps(a, _mm_set1_ps(-0.0f)); }
+static inline lqf_v lqf_abs(lqf_v a) { return _mm_andnot_ps(_mm_set1_ps(-0.0f), a); }
+static inline lqf_v lqf_xorsign(lqf_v a, lqf_v b) { return _mm_xor_ps(a, _mm_and_ps(b, _mm_set1_ps(-0.0f))); }
+static inline lqf_v lqf_min(lqf_v a, lqf_v b) { return _mm_min_ps(a, b); }
+static inline lqf_v lqf_max(lqf_v a, lqf_v b) { return _mm_max_ps(a, b); }
 static inline lqf_v lqf_fma(lqf_v a, lqf_v b, lqf_v c) { return _mm_add_ps(_mm_mul_ps(a, b), c); }
 static inline lqf_v lqf_fms(lqf_v a, lqf_v b, lqf_v c) { return _mm_sub_ps(_mm_mul_ps(a, b), c); }
 static inline lqf_v lqf_fnma(lqf_v a, lqf_v b, lqf_v c) { return _mm_sub_ps(c, _mm_mul_ps(a, b)); }
@@ -103,6 +112,10 @@ static inline lqd_v lqd_mul(lqd_v a, lqd_v b) { return _mm_mul_pd(a, b); }
 static inline lqd_v lqd_div(lqd_v a, lqd_v b) { return _mm_div_pd(a, b); }
 static inline lqd_v lqd_sqrt(lqd_v a) { return _mm_sqrt_pd(a); }
 static inline lqd_v lqd_neg(lqd_v a) { return _mm_xor_pd(a, _mm_set1_pd(-0.0)); }
+static inline lqd_v lqd_abs(lqd_v a) { return _mm_andnot_pd(_mm_set1_pd(-0.0), a); }
+static inline lqd_v lqd_xorsign(lqd_v a, lqd_v b) { return _mm_xor_pd(a, _mm_and_pd(b, _mm_set1_pd(-0.0))); }
+static inline lqd_v lqd_min(lqd_v a, lqd_v b) { return _mm_min_pd(a, b); }
+static inline lqd_v lqd_max(lqd_v a, lqd_v b) { return _mm_max_pd(a, b); }
 static inline lqd_v lqd_fma(lqd_v a, lqd_v b, lqd_v c) { return _mm_add_pd(_mm_mul_pd(a, b), c); }
 static inline lqd_v lqd_fms(lqd_v a, lqd_v b, lqd_v c) { return _mm_sub_pd(_mm_mul_pd(a, b), c); }
 static inline lqd_v lqd_fnma(lqd_v a, lqd_v b, lqd_v c) { return _mm_sub_pd(c, _mm_mul_pd(a, b)); }
