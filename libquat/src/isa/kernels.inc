@@ -1044,24 +1044,27 @@ static void LOCAL(k_make_continuous)(R *q, size_t qs, size_t n)
  * means b = a to within rounding, and the arc is a at every t).
  */
 
-/* atan r for r in [0, 1]: direct below the switch point, else
- * π/4 + atan((r − 1)/(r + 1)). */
-static inline V LOCAL(k_atan01)(V r)
+/* atan(n/d) for 0 <= n <= d, d > 0, with one division: below the switch
+ * point (n/d <= tan π/8 in float, 0.66 in double) the polynomial of n/d,
+ * above it π/4 + atan((n − d)/(n + d)), the quotient taken from n and d
+ * directly rather than from a rounded n/d (Cephes atanf / atan, with the
+ * reduction folded into the one division). */
+static inline V LOCAL(k_atan_div)(V n, V d)
 {
-    const V one = VOP(set1)(RC(1.0));
 #if R_IS_FLOAT
-    const M big = VOP(lt)(VOP(set1)(0.41421356237309505f), r);
-    V x = VOP(sel)(big, VOP(div)(KSUB_(r, one), KADD(r, one)), r);
-    V z = KMUL(x, x);
+    const M big = VOP(lt)(KMUL(VOP(set1)(0.41421356237309505f), d), n);
+    const V x = VOP(div)(VOP(sel)(big, KSUB_(n, d), n), VOP(sel)(big, KADD(n, d), d));
+    const V z = KMUL(x, x);
     V p = VOP(fma)(VOP(set1)(8.05374449538e-2f), z, VOP(set1)(-1.38776856032e-1f));
+    V y;
     p = VOP(fma)(p, z, VOP(set1)(1.99777106478e-1f));
     p = VOP(fma)(p, z, VOP(set1)(-3.33329491539e-1f));
-    V y = VOP(fma)(KMUL(p, z), x, x);
+    y = VOP(fma)(KMUL(p, z), x, x);
     return VOP(sel)(big, KADD(y, VOP(set1)(0.78539816339744830962f)), y);
 #else
-    const M big = VOP(lt)(VOP(set1)(0.66), r);
-    V x = VOP(sel)(big, VOP(div)(KSUB_(r, one), KADD(r, one)), r);
-    V z = KMUL(x, x);
+    const M big = VOP(lt)(KMUL(VOP(set1)(0.66), d), n);
+    const V x = VOP(div)(VOP(sel)(big, KSUB_(n, d), n), VOP(sel)(big, KADD(n, d), d));
+    const V z = KMUL(x, x);
     V p = VOP(fma)(VOP(set1)(-8.750608600031904122785e-1), z, VOP(set1)(-1.615753718733365076637e1));
     V q = KADD(z, VOP(set1)(2.485846490142306297962e1));
     V y;
@@ -1276,7 +1279,7 @@ static inline void LOCAL(k_slerp_gen)(const R *a, size_t as, const R *b, size_t 
             sn = VOP(sqrt)(sn2);
             dn = VOP(sqrt)(dn2);
             arc_ok = VOP(mand)(arc_ok, VOP(le)(dn, sn));
-            omega = KMUL(VOP(set1)(RC(2.0)), LOCAL(k_atan01)(VOP(div)(dn, sn)));
+            omega = KMUL(VOP(set1)(RC(2.0)), LOCAL(k_atan_div)(dn, sn));
             phi = KMUL(KSUB_(tt, half), omega);
             arc_ok = VOP(mand)(arc_ok, VOP(mand)(VOP(le)(VOP(neg)(phi_max), phi), VOP(le)(phi, phi_max)));
             LOCAL(k_sincos_near)(phi, &sp, &cp);
@@ -1441,7 +1444,7 @@ static void LOCAL(k_angular_distance)(const R *a, size_t as, const R *b, size_t 
         low = VOP(le)(vn, ac);
         lo = VOP(min)(vn, ac);
         hi = VOP(max)(vn, ac);
-        r = LOCAL(k_atan01)(VOP(div)(lo, hi));
+        r = LOCAL(k_atan_div)(lo, hi);
         r = VOP(sel)(low, r, KADD(KSUB_(half_pi, r), half_pi_lo));
         VOP(storeu)(o + i, KMUL(two, r));
     }

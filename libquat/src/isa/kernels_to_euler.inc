@@ -27,7 +27,7 @@ static inline R LOCAL(k_euler_tol)(void)
 #endif
 }
 
-/* atan2(y, x) for finite x, y: the octant reduction to atan01, then the
+/* atan2(y, x) for finite x, y: the octant reduction to k_atan_div, then the
  * quadrant from the signs, the sign of y's included (so a zero y gives
  * ±0 or ±π as libm does); (0, 0) gives ±0. */
 static inline V LOCAL(k_atan2)(V y, V x)
@@ -42,8 +42,8 @@ static inline V LOCAL(k_atan2)(V y, V x)
 #endif
     const V ay = VOP(abs)(y), ax = VOP(abs)(x);
     const V lo = VOP(min)(ay, ax), hi = VOP(max)(ay, ax);
-    const M both_zero = VOP(eq)(hi, zero);
-    V r = LOCAL(k_atan01)(VOP(sel)(both_zero, zero, VOP(div)(lo, VOP(sel)(both_zero, VOP(set1)(RC(1.0)), hi))));
+    /* (0, 0): atan(0/1) = 0. */
+    V r = LOCAL(k_atan_div)(lo, VOP(sel)(VOP(eq)(hi, zero), VOP(set1)(RC(1.0)), hi));
     r = VOP(sel)(VOP(le)(ay, ax), r, KADD(KSUB_(half_pi, r), half_pi_lo));
     r = VOP(sel)(VOP(lt)(x, zero), KADD(KSUB_(pi, r), pi_lo), r);
     return VOP(xorsign)(r, y);
