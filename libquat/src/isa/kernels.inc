@@ -1082,6 +1082,23 @@ static inline V LOCAL(k_atan_div)(V n, V d)
 #endif
 }
 
+/* atan2(y, x) for y, x >= 0: the octant reduction (the smaller over the
+ * larger) to k_atan_div, then π/2 − r above the diagonal, π/2 in two
+ * parts. Both zero gives 0 where zero_ok (a constant), else NaN. */
+static inline V LOCAL(k_atan2_pos)(V y, V x, int zero_ok)
+{
+#if R_IS_FLOAT
+    const V half_pi = VOP(set1)(1.57079637f), half_pi_lo = VOP(set1)(-4.37113883e-8f);
+#else
+    const V half_pi = VOP(set1)(1.57079632679489661923), half_pi_lo = VOP(set1)(6.123233995736766036e-17);
+#endif
+    V hi = VOP(max)(y, x), r;
+    if (zero_ok) /* atan(0/1) */
+        hi = VOP(sel)(VOP(eq)(hi, VOP(set1)(RC(0.0))), VOP(set1)(RC(1.0)), hi);
+    r = LOCAL(k_atan_div)(VOP(min)(y, x), hi);
+    return VOP(sel)(VOP(le)(y, x), r, KADD(KSUB_(half_pi, r), half_pi_lo));
+}
+
 /* The sin and cos polynomials (Cephes) of r in [−π/4, π/4]. */
 static inline void LOCAL(k_sincos_poly)(V r, V *sp, V *cp)
 {
@@ -1412,10 +1429,9 @@ static void LOCAL(k_angular_distance)(const R *a, size_t as, const R *b, size_t 
 {
     size_t i = 0;
     const V zero = VOP(set1)(RC(0.0)), two = VOP(set1)(RC(2.0));
-    const V half_pi = VOP(set1)(1.57079632679489661923), half_pi_lo = VOP(set1)(6.123233995736766036e-17);
     for (; i + VW <= n; i += VW) {
-        V aw, ax, ay, az, bw, bx, by, bz, na, nb, c, ac, dw, dx, dy, dz, px, py, pz, vn, lo, hi, r;
-        M ok, ok2, plus, low;
+        V aw, ax, ay, az, bw, bx, by, bz, na, nb, c, dw, dx, dy, dz, px, py, pz, vn, r;
+        M ok, ok2, plus;
         VOP(ld4)(a + i * as, as, &aw, &ax, &ay, &az);
         VOP(ld4)(b + i * bs, bs, &bw, &bx, &by, &bz);
         na = VOP(sqrt)(LOCAL(k_norm2)(aw, ax, ay, az, &ok));
@@ -1438,14 +1454,7 @@ static void LOCAL(k_angular_distance)(const R *a, size_t as, const R *b, size_t 
         py = KADD(KADD(KSUB_(KMUL(dw, by), KMUL(dx, bz)), KMUL(dy, bw)), KMUL(dz, bx));
         pz = KADD(KSUB_(KADD(KMUL(dw, bz), KMUL(dx, by)), KMUL(dy, bx)), KMUL(dz, bw));
         vn = VOP(sqrt)(KADD(KADD(KMUL(px, px), KMUL(py, py)), KMUL(pz, pz)));
-        ac = VOP(abs)(c);
-        /* atan2(vn, ac) for vn, ac >= 0: atan(vn/ac) up to 1, else
-         * π/2 − atan(ac/vn). */
-        low = VOP(le)(vn, ac);
-        lo = VOP(min)(vn, ac);
-        hi = VOP(max)(vn, ac);
-        r = LOCAL(k_atan_div)(lo, hi);
-        r = VOP(sel)(low, r, KADD(KSUB_(half_pi, r), half_pi_lo));
+        r = LOCAL(k_atan2_pos)(vn, VOP(abs)(c), 0);
         VOP(storeu)(o + i, KMUL(two, r));
     }
     if (i < n && n >= VW && o != a && o != b) {

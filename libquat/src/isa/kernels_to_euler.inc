@@ -27,24 +27,19 @@ static inline R LOCAL(k_euler_tol)(void)
 #endif
 }
 
-/* atan2(y, x) for finite x, y: the octant reduction to k_atan_div, then the
- * quadrant from the signs, the sign of y's included (so a zero y gives
- * ±0 or ±π as libm does); (0, 0) gives ±0. */
+/* atan2(y, x) for finite x, y: k_atan2_pos of |y| and |x| ((0, 0) gives
+ * 0), then the quadrant from the signs, the sign of y's included (so a
+ * zero y gives ±0 or ±π as libm does). */
 static inline V LOCAL(k_atan2)(V y, V x)
 {
     const V zero = VOP(set1)(RC(0.0));
 #if R_IS_FLOAT
-    const V half_pi = VOP(set1)(1.57079637f), half_pi_lo = VOP(set1)(-4.37113883e-8f);
     const V pi = VOP(set1)(3.14159274f), pi_lo = VOP(set1)(-8.74227766e-8f);
 #else
-    const V half_pi = VOP(set1)(1.57079632679489661923), half_pi_lo = VOP(set1)(6.123233995736766036e-17);
     const V pi = VOP(set1)(3.14159265358979323846), pi_lo = VOP(set1)(1.2246467991473532072e-16);
 #endif
     const V ay = VOP(abs)(y), ax = VOP(abs)(x);
-    const V lo = VOP(min)(ay, ax), hi = VOP(max)(ay, ax);
-    /* (0, 0): atan(0/1) = 0. */
-    V r = LOCAL(k_atan_div)(lo, VOP(sel)(VOP(eq)(hi, zero), VOP(set1)(RC(1.0)), hi));
-    r = VOP(sel)(VOP(le)(ay, ax), r, KADD(KSUB_(half_pi, r), half_pi_lo));
+    V r = LOCAL(k_atan2_pos)(ay, ax, 1);
     r = VOP(sel)(VOP(lt)(x, zero), KADD(KSUB_(pi, r), pi_lo), r);
     return VOP(xorsign)(r, y);
 }
