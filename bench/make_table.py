@@ -42,6 +42,12 @@ TARGETS = {
 }
 
 
+def peer_times(t, names, op, p, n):
+    """ns per element of each peer in `names` measured for op/p/n."""
+    times = {q: t.get("peer/%s/%s/%s/%d" % (q, op, p, n)) for q in names}
+    return {q: v / n for q, v in times.items() if v is not None}
+
+
 def compare_scalar(op, p, n, scalar, speers, misses):
     """libquat's scalar ISA against the best of `speers` (name -> ns):
     the cell for the table, and the row appended to `misses` when slower."""
@@ -176,14 +182,11 @@ def main():
                     continue
                 lq = {i: (v / n if v is not None else None) for i, v in lq.items()}
                 best_lq = min(v for v in lq.values() if v is not None)
-                peers = {q: t.get("peer/%s/%s/%s/%d" % (q, op, p, n)) for q in PEERS}
-                peers = {q: v / n for q, v in peers.items() if v is not None}
+                peers = peer_times(t, PEERS, op, p, n)
                 mem = t.get("memcpy/%s/%s/%d" % (op, p, n))
                 mem = mem / n if mem is not None else None
                 best_peer = min(peers, key=peers.get) if peers else None
-                speers = {q: t.get("peer/%s/%s/%s/%d" % (q, op, p, n)) for q in SCALAR_PEERS}
-                speers = {q: v / n for q, v in speers.items() if v is not None}
-                best_speer = min(speers, key=speers.get) if speers else None
+                speers = peer_times(t, SCALAR_PEERS, op, p, n)
                 ratio = peers[best_peer] / best_lq if best_peer else None
                 frac = mem / best_lq if mem is not None else None
                 verdicts = judge(op, p, n, ratio, frac)
@@ -195,8 +198,7 @@ def main():
                     avx2_lines += ["%s/%s n=%s %.2f× %s" % (op, p, fmt_n(n), r2, v) for v in a2]
                 scalar = lq.get("scalar")
                 scalar_ok = compare_scalar(op, p, n, scalar, speers, scalar_misses)
-                bpeers = {q: t.get("peer/%s/%s/%s/%d" % (q, op, p, n)) for q in BASE_PEERS}
-                bpeers = {q: v / n for q, v in bpeers.items() if v is not None}
+                bpeers = peer_times(t, BASE_PEERS, op, p, n)
                 base_ok = compare_scalar(op, p, n, scalar, bpeers, base_misses)
                 sse_avx = "—"
                 if lq.get("sse2") and lq.get("avx2"):

@@ -113,30 +113,35 @@ template <typename T> void register_group(Op op, std::size_t n, bool with_peers)
         ->UseRealTime();
 }
 
-template <> int peers<float>(const Peer<float> *out[kMaxPeers])
+// Every peer of precision suffix sfx, in benchmark order (peer_calls.h).
+#define LQ_BENCH_ALL_PEERS(sfx)                                                                                  \
+    {                                                                                                            \
+        lq_peer_plainc_##sfx(), lq_peer_eigen_##sfx(), lq_peer_glm_##sfx(), lq_peer_cglm_##sfx(),                \
+            lq_peer_plainc_scalar_##sfx(), lq_peer_eigen_scalar_##sfx(), lq_peer_glm_scalar_##sfx(),             \
+            lq_peer_cglm_scalar_##sfx(), lq_peer_plainc_base_##sfx(), lq_peer_eigen_base_##sfx(),                \
+            lq_peer_glm_base_##sfx(), lq_peer_cglm_base_##sfx()                                                  \
+    }
+
+// The non-NULL entries of `all` into `out`; returns their count.
+template <typename T> static int present_peers(const Peer<T> *const (&all)[kMaxPeers], const Peer<T> *out[kMaxPeers])
 {
-    const Peer<float> *all[kMaxPeers] = {
-        lq_peer_plainc_f(),        lq_peer_eigen_f(),        lq_peer_glm_f(),        lq_peer_cglm_f(),
-        lq_peer_plainc_scalar_f(), lq_peer_eigen_scalar_f(), lq_peer_glm_scalar_f(), lq_peer_cglm_scalar_f(),
-        lq_peer_plainc_base_f(),   lq_peer_eigen_base_f(),   lq_peer_glm_base_f(),   lq_peer_cglm_base_f()};
     int k = 0;
-    for (const Peer<float> *p : all)
+    for (const Peer<T> *p : all)
         if (p)
             out[k++] = p;
     return k;
 }
 
+template <> int peers<float>(const Peer<float> *out[kMaxPeers])
+{
+    const Peer<float> *const all[kMaxPeers] = LQ_BENCH_ALL_PEERS(f);
+    return present_peers<float>(all, out);
+}
+
 template <> int peers<double>(const Peer<double> *out[kMaxPeers])
 {
-    const Peer<double> *all[kMaxPeers] = {
-        lq_peer_plainc_d(),        lq_peer_eigen_d(),        lq_peer_glm_d(),        lq_peer_cglm_d(),
-        lq_peer_plainc_scalar_d(), lq_peer_eigen_scalar_d(), lq_peer_glm_scalar_d(), lq_peer_cglm_scalar_d(),
-        lq_peer_plainc_base_d(),   lq_peer_eigen_base_d(),   lq_peer_glm_base_d(),   lq_peer_cglm_base_d()};
-    int k = 0;
-    for (const Peer<double> *p : all)
-        if (p)
-            out[k++] = p;
-    return k;
+    const Peer<double> *const all[kMaxPeers] = LQ_BENCH_ALL_PEERS(d);
+    return present_peers<double>(all, out);
 }
 
 template void register_group<float>(Op, std::size_t, bool);
