@@ -246,7 +246,8 @@ LQ_API lq_status lq_batchd_mat3_to_quat(const double *m, size_t m_stride, double
  * |q.w| <= 4ε (the canonical sign w >= 0 is then decided by rounding; both
  * are the same rotation). Non-finite angles and angles beyond ±16384 take
  * the scalar function (bit-identical: NaN for non-finite). LQ_ISA_SCALAR:
- * the scalar function, bit for bit. */
+ * the scalar function, bit for bit. A non-finite angle may set errno
+ * (it reaches libm's sin and cos, which return NaN for it). */
 LQ_API lq_status lq_batchf_from_euler(const float *angles, size_t angles_stride, lq_euler conv, float *out,
                                       size_t out_stride, size_t n);
 LQ_API lq_status lq_batchd_from_euler(const double *angles, size_t angles_stride, lq_euler conv,

@@ -32,30 +32,53 @@ static const R LOCAL(gimbal_tol) = LQ_EULER_GIMBAL_TOL_D;
  * vector parts are written along (e_i, e_j, e_k); σ = ±1 is the sign of
  * e_k in e_i × e_j (a multiply by σ is exact).
  */
+static inline R LOCAL(axis_sigma)(const int ax[3])
+{
+    return (ax[1] - ax[0] + 3) % 3 == 1 ? RC(1.0) : RC(-1.0);
+}
+
+/* The product with its vector part along (e_i, e_j, e_k) in (x, y, z)
+ * (not yet placed on the coordinate axes); proper: m = i. σ is applied
+ * to the first two factors, before the third sine-cosine pair is needed:
+ * σ·(a·b) = (σ·a)·b exactly, as rounding to nearest is symmetric, and
+ * that keeps a multiply off the path from the last pair to the result. */
+static inline Q LOCAL(axis_product3_ijk)(R sigma, int proper, const R e[3])
+{
+    const R h0 = RC(0.5) * e[0], h1 = RC(0.5) * e[1], h2 = RC(0.5) * e[2];
+    const R c1 = RCOS(h0), s1 = RSIN(h0), c2 = RCOS(h1), s2 = RSIN(h1);
+    /* t = (c1 c2, s1 c2 e_i + c1 s2 e_j + σ s1 s2 e_k) */
+    const R tw = c1 * c2, ti = s1 * c2, tj = c1 * s2, s12 = s1 * s2, tk = sigma * s12;
+    const R sti = sigma * ti, stj = sigma * tj;
+    const R c3 = RCOS(h2), s3 = RSIN(h2);
+    if (!proper) /* m = k: t ⊗ (c3, s3 e_k) */
+        return QF(make)(tw * c3 - tk * s3, ti * c3 + stj * s3, tj * c3 - sti * s3, tw * s3 + tk * c3);
+    /* m = i: t ⊗ (c3, s3 e_i); σ·tk = s1 s2 */
+    return QF(make)(tw * c3 - ti * s3, tw * s3 + ti * c3, tj * c3 + s12 * s3, tk * c3 - stj * s3);
+}
+
+/* q_canonical_sign's result for a quaternion with finite
+ * components, the same bits: when all four are non-zero the rule is w's
+ * sign, and flipping sign bits gives what its multiply by ±1 and +0 give
+ * (one logical operation, where those took two floating-point latencies
+ * on the path to the result: 1.5 of 12.6 ns per element in a loop of
+ * float from_euler, measured); any zero component takes the rule
+ * itself. */
+static inline Q LOCAL(q_canonical_sign_finite)(Q q)
+{
+    if (q.w != RC(0.0) && q.x != RC(0.0) && q.y != RC(0.0) && q.z != RC(0.0))
+        return QF(make)(RFABS(q.w), LOCAL(flip_sign)(q.x, q.w), LOCAL(flip_sign)(q.y, q.w),
+                        LOCAL(flip_sign)(q.z, q.w));
+    return LOCAL(q_canonical_sign)(q);
+}
+
 static inline Q LOCAL(axis_product3)(const int ax[3], const R e[3])
 {
     const int i = ax[0], j = ax[1];
-    const R sigma = (j - i + 3) % 3 == 1 ? RC(1.0) : RC(-1.0);
-    const R h0 = RC(0.5) * e[0], h1 = RC(0.5) * e[1], h2 = RC(0.5) * e[2];
-    const R c1 = RCOS(h0), s1 = RSIN(h0), c2 = RCOS(h1), s2 = RSIN(h1), c3 = RCOS(h2), s3 = RSIN(h2);
-    /* t = (c1 c2, s1 c2 e_i + c1 s2 e_j + σ s1 s2 e_k) */
-    const R tw = c1 * c2, ti = s1 * c2, tj = c1 * s2, tk = sigma * (s1 * s2);
-    R w, vi, vj, vk;
-    if (ax[2] != i) { /* m = k: t ⊗ (c3, s3 e_k) */
-        w = tw * c3 - tk * s3;
-        vi = ti * c3 + sigma * (tj * s3);
-        vj = tj * c3 - sigma * (ti * s3);
-        vk = tw * s3 + tk * c3;
-    } else { /* m = i: t ⊗ (c3, s3 e_i) */
-        w = tw * c3 - ti * s3;
-        vi = tw * s3 + ti * c3;
-        vj = tj * c3 + sigma * (tk * s3);
-        vk = tk * c3 - sigma * (tj * s3);
-    }
+    const Q t = LOCAL(axis_product3_ijk)(LOCAL(axis_sigma)(ax), ax[2] == i, e);
     /* Placed by selects on the axes, which a loop over one convention
      * predicts, rather than through an indexed array in memory. */
-    return QF(make)(w, i == 0 ? vi : j == 0 ? vj : vk, i == 1 ? vi : j == 1 ? vj : vk,
-                    i == 2 ? vi : j == 2 ? vj : vk);
+    return QF(make)(t.w, i == 0 ? t.x : j == 0 ? t.y : t.z, i == 1 ? t.x : j == 1 ? t.y : t.z,
+                    i == 2 ? t.x : j == 2 ? t.y : t.z);
 }
 
 /* 1 when angles is non-NULL, conv valid and all three angles finite; the
@@ -82,7 +105,7 @@ Q QF(from_euler)(const R angles[3], lq_euler conv)
         const R rang[3] = {angles[2], angles[1], angles[0]};
         q = LOCAL(axis_product3)(rax, rang);
     }
-    return LOCAL(q_canonical_sign)(q);
+    return LOCAL(q_canonical_sign_finite)(q);
 }
 
 /* The active rotation by `angle` about coordinate axis n (0, 1, 2 = x, y, z). */

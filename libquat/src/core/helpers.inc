@@ -6,6 +6,9 @@
  * the core is compiled as one translation unit (src/scalar_unit.c), where
  * every module includes this file.
  */
+#include <stdint.h>
+#include <string.h>
+
 #if (R_IS_FLOAT && !defined(LQ_HELPERS_FLOAT)) || (!R_IS_FLOAT && !defined(LQ_HELPERS_DOUBLE))
 #if R_IS_FLOAT
 #define LQ_HELPERS_FLOAT
@@ -42,6 +45,24 @@ static inline Q LOCAL(q_nan)(void)
 {
     R nan = (R)NAN;
     return QF(make)(nan, nan, nan, nan);
+}
+
+/* x with its sign bit flipped where s's is set: x·sign(s) for
+ * non-NaN x, as one logical operation on the bits. */
+static inline R LOCAL(flip_sign)(R x, R s)
+{
+#if R_IS_FLOAT
+    uint32_t a, b;
+    const uint32_t sign_bit = (uint32_t)1 << 31;
+#else
+    uint64_t a, b;
+    const uint64_t sign_bit = (uint64_t)1 << 63;
+#endif
+    memcpy(&a, &x, sizeof a);
+    memcpy(&b, &s, sizeof b);
+    a ^= b & sign_bit;
+    memcpy(&x, &a, sizeof x);
+    return x;
 }
 
 /* Canonical sign of a quaternion with no natural sign (DESIGN.md §3.7):

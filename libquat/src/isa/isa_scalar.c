@@ -2,10 +2,11 @@
  * shim, so every op's per-element body is inlined plain C, with the same
  * results as the SIMD ISAs without fused multiply-add (bit-identical to
  * the core for the exact kernels, within batch.h's bounds for the
- * polynomial ones). from_euler alone keeps the loop over the scalar core
- * (lq_ks_*, scalar_loops.c): at width 1 libm's sin and cos and the
- * core's product along the sequence's axes are faster than its general
- * kernel (11.8 against 24.6 ns per element at n = 1000, measured).
+ * polynomial ones). from_euler alone keeps the core's operations, in a
+ * loop specialised per convention (lq_ks_*, scalar_loops.c): at width 1
+ * libm's sin and cos and the core's product along the sequence's axes
+ * are faster than its general kernel (13.7 against 24.6 ns per element
+ * at n = 1000, measured).
  * Always compiled. */
 #include "libquat/libquat.h"
 

@@ -85,15 +85,84 @@ void KS(mat3_to_quat)(const R *m, size_t ms, R *o, size_t os, size_t n)
     }
 }
 
+/* The core's from_euler with the convention decoded once per call, for
+ * the scalar table: the axes and the placement of the vector part are
+ * loop constants, and σ and the proper/Tait–Bryan choice are compile-time
+ * constants of four copies of the loop, so each element is its three
+ * sine-cosine pairs, the product and the sign, in the fewest
+ * instructions (at width 1 the loop is bound by how many it issues, so
+ * every one counts). The same operations as lq_quat?_from_euler, so the
+ * same bits. The finiteness check is not on the common path: a
+ * non-finite angle makes every component NaN (each one has a factor of
+ * each pair), and so does the result test below, whose other path then
+ * returns the core's NaN; so such an angle reaches libm's sin and cos,
+ * which return NaN and may set errno, as C allows any call to. */
+LQ_ALWAYS_INLINE void LOCAL(fe_loop)(const R *a, size_t as, const int ax[3], int rev, R sigma, int proper, R *o,
+                                     size_t os, size_t n)
+{
+    const size_t in0 = rev ? 2 : 0, in2 = rev ? 0 : 2;
+    const size_t slot_i = (size_t)(1 + ax[0]), slot_j = (size_t)(1 + ax[1]);
+    const size_t slot_k = (size_t)(1 + (3 - ax[0] - ax[1]));
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        const R *ai = a + i * as;
+        R *oi = o + i * os;
+        R e[3], v[4];
+        Q t;
+        e[0] = ai[in0];
+        e[1] = ai[1];
+        e[2] = ai[in2];
+        t = LOCAL(axis_product3_ijk)(sigma, proper, e);
+        /* All four components non-zero and none NaN, in one test: the
+         * product is 0 only if a factor is (or it underflows, which the
+         * other path also handles) and NaN if one is. */
+        if (RFABS(t.w * t.x * t.y * t.z) > RC(0.0)) {
+            /* q_canonical_sign_finite's fast case (euler.inc), placed */
+            oi[0] = RFABS(t.w);
+            oi[slot_i] = LOCAL(flip_sign)(t.x, t.w);
+            oi[slot_j] = LOCAL(flip_sign)(t.y, t.w);
+            oi[slot_k] = LOCAL(flip_sign)(t.z, t.w);
+            continue;
+        }
+        if (!(LOCAL(finite)(e[0]) && LOCAL(finite)(e[1]) && LOCAL(finite)(e[2]))) {
+            LOCAL(st_q)(oi, LOCAL(q_nan)());
+            continue;
+        }
+        v[0] = t.w;
+        v[slot_i] = t.x;
+        v[slot_j] = t.y;
+        v[slot_k] = t.z;
+        LOCAL(st_q)(oi, LOCAL(q_canonical_sign)(QF(make)(v[0], v[1], v[2], v[3])));
+    }
+}
+
 void KS(from_euler)(const R *a, size_t as, lq_euler conv, R *o, size_t os, size_t n)
 {
     size_t i;
-    for (i = 0; i < n; ++i) {
-        R ang[3];
-        ang[0] = a[i * as];
-        ang[1] = a[i * as + 1];
-        ang[2] = a[i * as + 2];
-        LOCAL(st_q)(o + i * os, QF(from_euler)(ang, conv));
+    int ax[3], rev;
+    if (lq_euler_axes(conv, ax) != LQ_OK) {
+        for (i = 0; i < n; ++i)
+            LOCAL(st_q)(o + i * os, LOCAL(q_nan)());
+        return;
+    }
+    /* An extrinsic sequence is the intrinsic one with axes and angles
+     * reversed (euler.inc). */
+    rev = !lq_euler_is_intrinsic(conv);
+    if (rev) {
+        int t = ax[0];
+        ax[0] = ax[2];
+        ax[2] = t;
+    }
+    if (LOCAL(axis_sigma)(ax) > RC(0.0)) {
+        if (ax[2] == ax[0])
+            LOCAL(fe_loop)(a, as, ax, rev, RC(1.0), 1, o, os, n);
+        else
+            LOCAL(fe_loop)(a, as, ax, rev, RC(1.0), 0, o, os, n);
+    } else {
+        if (ax[2] == ax[0])
+            LOCAL(fe_loop)(a, as, ax, rev, RC(-1.0), 1, o, os, n);
+        else
+            LOCAL(fe_loop)(a, as, ax, rev, RC(-1.0), 0, o, os, n);
     }
 }
 
