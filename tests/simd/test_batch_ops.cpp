@@ -394,7 +394,9 @@ template <class T> void run_conversion_ops()
         };
         run_op(op);
     }
-    for (lq_euler conv : {LQ_EULER_EXTRINSIC_XYZ, LQ_EULER_INTRINSIC_ZYX, LQ_EULER_INTRINSIC_ZXZ, LQ_EULER_EXTRINSIC_YXY}) {
+    // sigma = -1 and +1 (the scalar table specialises on both), Tait–Bryan and proper
+    for (lq_euler conv : {LQ_EULER_EXTRINSIC_XYZ, LQ_EULER_INTRINSIC_XYZ, LQ_EULER_INTRINSIC_ZYX, LQ_EULER_INTRINSIC_ZXZ,
+                          LQ_EULER_EXTRINSIC_YXY}) {
         AosOp<T> op;
         op.name = std::string("from_euler ") + lq_euler_name(conv);
         op.in_cnt[0] = 3;
