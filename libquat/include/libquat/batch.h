@@ -44,7 +44,8 @@
  * multiply-add, in AVX2 and AVX-512 too), and send every lane that would
  * take another branch of the scalar function (a norm outside [smallest
  * normal, max], a non-finite input, t exactly 0 or 1 in nlerp, a matrix
- * entry outside [−4, 4] in mat3_to_quat: there every matrix with Σ m² > 16)
+ * entry outside [−4, 4] in mat3_to_quat: in the SIMD ISAs every matrix
+ * with Σ m² > 16)
  * through the scalar core.
  * LQ_ISA_SCALAR runs the same kernels one element wide (inlined plain C,
  * no fused multiply-add), within the same bounds, except from_euler,
