@@ -82,9 +82,14 @@ if(LIBQUAT_DISPATCH AND _lq_x86 AND CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
         COMPILE_OPTIONS "-mavx512f;-mavx512vl;-mavx512dq;-mavx512bw;-mfma")
 endif()
 
-# The scalar unit without the SLP vectoriser (src/scalar_unit.c says why).
+# The scalar unit without the SLP vectoriser (src/scalar_unit.c says why),
+# and the scalar table without either vectoriser: LQ_ISA_SCALAR is the
+# one-element-at-a-time path, and the compiler's packed instructions would
+# make it a second, undeclared SIMD table (at -O3 GCC turned normalize's
+# four divides into one packed divide).
 if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
     set_source_files_properties(src/scalar_unit.c PROPERTIES COMPILE_OPTIONS "-fno-tree-slp-vectorize")
+    set_source_files_properties(src/isa/isa_scalar.c PROPERTIES COMPILE_OPTIONS "-fno-tree-vectorize;-fno-tree-slp-vectorize")
 endif()
 
 find_library(LIBQUAT_LIBM m)
