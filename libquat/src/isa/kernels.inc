@@ -63,6 +63,14 @@
 /* All lanes set in a mask of VW lanes. */
 #define KFULL ((VW) >= 32 ? ~0u : ((1u << (VW)) - 1u))
 
+/* Blocks per group for kernels whose loop runs in two passes over a
+ * group (to_mat3/4, mat3_to_quat): a first pass to the end of the long
+ * chain of dependent operations each block begins with (a division, a
+ * square root), a second pass for the rest. Done one block after the
+ * other, the scheduler fills with the operations of the few blocks
+ * waiting on that chain and its latency shows, most one lane wide. */
+#define KGROUP 8
+
 /* VW vectors (3 numbers each, s apart) from AoS p: the shuffle transpose
  * when packed, else three gathers. */
 static inline void LOCAL(k_ld3)(const R *p, size_t s, V *x, V *y, V *z)
@@ -275,11 +283,16 @@ static inline void LOCAL(k_ld9)(const R *p, V a[9])
 /* The rotation matrix of (w, x, y, z), lane-wise, in the core's main
  * branch of lq_quat?_to_mat3: s = 2/|q|², the products (s·a)·b in its
  * grouping. *ok: the lanes where |q|² lies in [smallest normal, max], the
- * only ones where that is the core's branch. */
-static inline void LOCAL(k_quat_m3)(V w, V x, V y, V z, V e[3][3], M *ok)
+ * only ones where that is the core's branch. Split in two for
+ * k_to_mat_gen, which takes the scales of several blocks first. */
+static inline V LOCAL(k_quat_m3_scale)(V w, V x, V y, V z, M *ok)
+{
+    return VOP(div)(VOP(set1)(RC(2.0)), LOCAL(k_norm2)(w, x, y, z, ok));
+}
+
+static inline void LOCAL(k_quat_m3_of_scale)(V s, V w, V x, V y, V z, V e[3][3])
 {
     const V one = VOP(set1)(RC(1.0));
-    const V s = VOP(div)(VOP(set1)(RC(2.0)), LOCAL(k_norm2)(w, x, y, z, ok));
     const V sw = KMUL(s, w), sx = KMUL(s, x), sy = KMUL(s, y);
     const V xx = KMUL(sx, x), yy = KMUL(sy, y), zz = KMUL(KMUL(s, z), z);
     const V xy = KMUL(sx, y), xz = KMUL(sx, z), yz = KMUL(sy, z);
@@ -293,6 +306,11 @@ static inline void LOCAL(k_quat_m3)(V w, V x, V y, V z, V e[3][3], M *ok)
     e[2][0] = KSUB_(xz, wy);
     e[2][1] = KADD(yz, wx);
     e[2][2] = KSUB_(one, KADD(xx, yy));
+}
+
+static inline void LOCAL(k_quat_m3)(V w, V x, V y, V z, V e[3][3], M *ok)
+{
+    LOCAL(k_quat_m3_of_scale)(LOCAL(k_quat_m3_scale)(w, x, y, z, ok), w, x, y, z, e);
 }
 
 /* ---- rotate by one q: the matrix path ----------------------------------
@@ -720,46 +738,76 @@ static void LOCAL(k_nlerp)(const R *a, size_t as, const R *b, size_t bs, const R
 
 /* ---- quaternion → matrix, 2/|q|² scaling (lq_quat?_to_mat3) ------------- */
 
-/* dim 3: 9 entries per matrix; dim 4: [R 0; 0ᵀ 1], 16 entries. */
+/* One block's matrices e at m: numbers 0..3 and 4..7 of each 3×3 matrix
+ * as 4-number records (the shim's transpose at stride os), number 8 by
+ * itself; to_mat4's rows are 4-number records. */
+static inline void LOCAL(k_st_mat)(R *m, size_t os, int dim, V e[3][3])
+{
+    if (dim == 3) {
+        VOP(scatter)(m + 8, os, e[2][2]);
+        VOP(st4)(m, os, e[0][0], e[0][1], e[0][2], e[1][0]);
+        VOP(st4)(m + 4, os, e[1][1], e[1][2], e[2][0], e[2][1]);
+    } else {
+        const V zero = VOP(set1)(RC(0.0)), one = VOP(set1)(RC(1.0));
+        VOP(st4)(m, os, e[0][0], e[0][1], e[0][2], zero);
+        VOP(st4)(m + 4, os, e[1][0], e[1][1], e[1][2], zero);
+        VOP(st4)(m + 8, os, e[2][0], e[2][1], e[2][2], zero);
+        VOP(st4)(m + 12, os, zero, zero, zero, one);
+    }
+}
+
+/* A block with a lane outside the core's main branch: the core. */
+static inline void LOCAL(k_to_mat_core)(const R *q, size_t qs, R *o, size_t os, int dim)
+{
+    if (dim == 3)
+        KS(to_mat3)(q, qs, o, os, VW);
+    else
+        KS(to_mat4)(q, qs, o, os, VW);
+}
+
+/* dim 3: 9 entries per matrix; dim 4: [R 0; 0ᵀ 1], 16 entries. In groups
+ * (KGROUP): the scales 2/|q|² of the group's blocks, then their matrices
+ * (n = 1000, ns per matrix, float / double to_mat3: scalar 4.71 -> 3.93 /
+ * 4.76 -> 3.88, SSE2 2.06 -> 1.71 / 3.41 -> 2.63, AVX2 1.37 -> 1.06 /
+ * 2.35 -> 1.79). */
 static void LOCAL(k_to_mat_gen)(const R *q, size_t qs, R *o, size_t os, size_t n, int dim)
 {
     size_t i = 0;
-    const V one = VOP(set1)(RC(1.0));
-    for (; i + VW <= n; i += VW) {
-        const R *p = q + i * qs;
-        R *m = o + i * os;
-        V w, x, y, z, e[3][3];
-        M ok;
-        VOP(ld4)(p, qs, &w, &x, &y, &z);
-        LOCAL(k_quat_m3)(w, x, y, z, e, &ok);
-        if (VOP(bits)(ok) != KFULL) {
-            size_t j;
-            for (j = i; j < i + VW; ++j) {
-                if (dim == 3)
-                    KS(to_mat3)(q + j * qs, qs, o + j * os, os, 1);
-                else
-                    KS(to_mat4)(q + j * qs, qs, o + j * os, os, 1);
-            }
-            continue;
-        }
-        /* Numbers 0..3 and 4..7 of each matrix as 4-number records (the
-         * shim's transpose at stride os), number 8 by itself; to_mat4's
-         * rows are 4-number records. */
 #ifdef VM9
-        if (dim == 3 && os == 9) {
-            LOCAL(k_st9)(m, e);
-        } else
+    if (dim == 3 && os == 9) {
+        /* Packed 3×3 records through k_st9 stay one block at a time: in
+         * groups AVX-512 took longer (double: 1.65 -> 2.3 ns). */
+        for (; i + VW <= n; i += VW) {
+            V w, x, y, z, e[3][3];
+            M ok;
+            VOP(ld4)(q + i * qs, qs, &w, &x, &y, &z);
+            LOCAL(k_quat_m3)(w, x, y, z, e, &ok);
+            if (VOP(bits)(ok) != KFULL)
+                LOCAL(k_to_mat_core)(q + i * qs, qs, o + i * os, os, dim);
+            else
+                LOCAL(k_st9)(o + i * os, e);
+        }
+    }
 #endif
-        if (dim == 3) {
-            VOP(scatter)(m + 8, os, e[2][2]);
-            VOP(st4)(m, os, e[0][0], e[0][1], e[0][2], e[1][0]);
-            VOP(st4)(m + 4, os, e[1][1], e[1][2], e[2][0], e[2][1]);
-        } else {
-            const V zero = VOP(set1)(RC(0.0));
-            VOP(st4)(m, os, e[0][0], e[0][1], e[0][2], zero);
-            VOP(st4)(m + 4, os, e[1][0], e[1][1], e[1][2], zero);
-            VOP(st4)(m + 8, os, e[2][0], e[2][1], e[2][2], zero);
-            VOP(st4)(m + 12, os, zero, zero, zero, one);
+    while (i + VW <= n) {
+        const size_t nb = (n - i) / VW < KGROUP ? (n - i) / VW : KGROUP;
+        V s[KGROUP], qw[KGROUP], qx[KGROUP], qy[KGROUP], qz[KGROUP];
+        unsigned okb[KGROUP];
+        size_t b;
+        for (b = 0; b < nb; ++b) {
+            M ok;
+            VOP(ld4)(q + (i + b * VW) * qs, qs, &qw[b], &qx[b], &qy[b], &qz[b]);
+            s[b] = LOCAL(k_quat_m3_scale)(qw[b], qx[b], qy[b], qz[b], &ok);
+            okb[b] = VOP(bits)(ok);
+        }
+        for (b = 0; b < nb; ++b, i += VW) {
+            V e[3][3];
+            if (okb[b] != KFULL) {
+                LOCAL(k_to_mat_core)(q + i * qs, qs, o + i * os, os, dim);
+                continue;
+            }
+            LOCAL(k_quat_m3_of_scale)(s[b], qw[b], qx[b], qy[b], qz[b], e);
+            LOCAL(k_st_mat)(o + i * os, os, dim, e);
         }
     }
     if (i < n && n >= VW && o != q) {
@@ -782,6 +830,7 @@ static void LOCAL(k_to_mat4)(const R *q, size_t qs, R *o, size_t os, size_t n)
 {
     LOCAL(k_to_mat_gen)(q, qs, o, os, n, 4);
 }
+
 
 /* ---- 4×4 transforms of points and directions (lq_mat4?_transform_*) ---- */
 
@@ -929,75 +978,93 @@ static inline int LOCAL(k_within4)(const R *p, const V a[9])
  * wins only when strictly greater), every lane's formula computed and
  * blended in the same order,
  * then normalize and the canonical sign, in the core's operations. Other
- * blocks go through the scalar core. */
+ * blocks go through the scalar core. In groups (KGROUP): the group's
+ * unnormalised quaternions, then their normalization (n = 1000, ns per
+ * matrix, float / double: scalar 17.6 -> 13.9 / 20.1 -> 15.6, SSE2
+ * 6.6 -> 5.8 / 13.7 -> 11.8, AVX2 2.8 -> 2.3 / 6.3 -> 4.7, AVX-512
+ * 1.8 -> 1.5 / 3.7 -> 3.1). */
 static void LOCAL(k_mat3_to_quat)(const R *mp, size_t ms, R *o, size_t os, size_t n)
 {
     size_t i = 0;
     const V one = VOP(set1)(RC(1.0)), half = VOP(set1)(RC(0.5));
-    for (; i + VW <= n; i += VW) {
-        const R *p = mp + i * ms;
-        V a[9], c1, c2, c3, ck, r, d, hr, swx, swy, swz, sxy, sxz, syz, w, x, y, z, nrm;
-        M ok, p1, p2, p3;
+    while (i + VW <= n) {
+        const size_t nb = (n - i) / VW < KGROUP ? (n - i) / VW : KGROUP;
+        V qw[KGROUP], qx[KGROUP], qy[KGROUP], qz[KGROUP];
+        int main_path[KGROUP];
+        size_t b;
+        for (b = 0; b < nb; ++b) {
+            const R *p = mp + (i + b * VW) * ms;
+            V a[9], c1, c2, c3, ck, r, d, hr, swx, swy, swz, sxy, sxz, syz, w, x, y, z;
+            M p1, p2, p3;
 #ifdef VM9
-        if (ms == 9) {
-            LOCAL(k_ld9)(p, a);
-        } else
+            if (ms == 9) {
+                LOCAL(k_ld9)(p, a);
+            } else
 #endif
-        {
-            VOP(ld4)(p, ms, &a[0], &a[1], &a[2], &a[3]);
-            VOP(ld4)(p + 4, ms, &a[4], &a[5], &a[6], &a[7]);
-            a[8] = VOP(gather)(p + 8, ms);
+            {
+                VOP(ld4)(p, ms, &a[0], &a[1], &a[2], &a[3]);
+                VOP(ld4)(p + 4, ms, &a[4], &a[5], &a[6], &a[7]);
+                a[8] = VOP(gather)(p + 8, ms);
+            }
+            main_path[b] = LOCAL(k_within4)(p, a);
+            if (!main_path[b])
+                continue;
+            /* a[3 row + col] = m[row][col] */
+            ck = KADD(KADD(KADD(one, a[0]), a[4]), a[8]);
+            c1 = KSUB_(KSUB_(KADD(one, a[0]), a[4]), a[8]);
+            c2 = KSUB_(KADD(KSUB_(one, a[0]), a[4]), a[8]);
+            c3 = KADD(KSUB_(KSUB_(one, a[0]), a[4]), a[8]);
+            p1 = VOP(lt)(ck, c1);
+            ck = VOP(sel)(p1, c1, ck);
+            p2 = VOP(lt)(ck, c2);
+            ck = VOP(sel)(p2, c2, ck);
+            p3 = VOP(lt)(ck, c3);
+            ck = VOP(sel)(p3, c3, ck);
+            r = VOP(sqrt)(ck);
+            d = VOP(div)(half, r);
+            hr = KMUL(half, r);
+            swx = KMUL(KSUB_(a[7], a[5]), d);
+            swy = KMUL(KSUB_(a[2], a[6]), d);
+            swz = KMUL(KSUB_(a[3], a[1]), d);
+            sxy = KMUL(KADD(a[1], a[3]), d);
+            sxz = KMUL(KADD(a[2], a[6]), d);
+            syz = KMUL(KADD(a[5], a[7]), d);
+            /* Pivot 0, then overwritten where a later pivot won (last wins). */
+            w = VOP(sel)(p1, swx, hr);
+            x = VOP(sel)(p1, hr, swx);
+            y = VOP(sel)(p1, sxy, swy);
+            z = VOP(sel)(p1, sxz, swz);
+            w = VOP(sel)(p2, swy, w);
+            x = VOP(sel)(p2, sxy, x);
+            y = VOP(sel)(p2, hr, y);
+            z = VOP(sel)(p2, syz, z);
+            qw[b] = VOP(sel)(p3, swz, w);
+            qx[b] = VOP(sel)(p3, sxz, x);
+            qy[b] = VOP(sel)(p3, syz, y);
+            qz[b] = VOP(sel)(p3, hr, z);
         }
-        if (!LOCAL(k_within4)(p, a)) {
-            KS(mat3_to_quat)(p, ms, o + i * os, os, VW);
-            continue;
+        for (b = 0; b < nb; ++b, i += VW) {
+            const R *p = mp + i * ms;
+            V w = qw[b], x = qx[b], y = qy[b], z = qz[b], nrm;
+            M ok;
+            if (!main_path[b]) {
+                KS(mat3_to_quat)(p, ms, o + i * os, os, VW);
+                continue;
+            }
+            /* normalize: |q|² >= 1/4 here (the pivot component is r/2 >=
+             * 1/2), so the core takes its plain branch; checked anyway. */
+            nrm = VOP(sqrt)(LOCAL(k_norm2)(w, x, y, z, &ok));
+            if (VOP(bits)(ok) != KFULL) {
+                KS(mat3_to_quat)(p, ms, o + i * os, os, VW);
+                continue;
+            }
+            w = VOP(div)(w, nrm);
+            x = VOP(div)(x, nrm);
+            y = VOP(div)(y, nrm);
+            z = VOP(div)(z, nrm);
+            LOCAL(k_canonical_sign)(&w, &x, &y, &z);
+            VOP(st4)(o + i * os, os, w, x, y, z);
         }
-        /* a[3 row + col] = m[row][col] */
-        ck = KADD(KADD(KADD(one, a[0]), a[4]), a[8]);
-        c1 = KSUB_(KSUB_(KADD(one, a[0]), a[4]), a[8]);
-        c2 = KSUB_(KADD(KSUB_(one, a[0]), a[4]), a[8]);
-        c3 = KADD(KSUB_(KSUB_(one, a[0]), a[4]), a[8]);
-        p1 = VOP(lt)(ck, c1);
-        ck = VOP(sel)(p1, c1, ck);
-        p2 = VOP(lt)(ck, c2);
-        ck = VOP(sel)(p2, c2, ck);
-        p3 = VOP(lt)(ck, c3);
-        ck = VOP(sel)(p3, c3, ck);
-        r = VOP(sqrt)(ck);
-        d = VOP(div)(half, r);
-        hr = KMUL(half, r);
-        swx = KMUL(KSUB_(a[7], a[5]), d);
-        swy = KMUL(KSUB_(a[2], a[6]), d);
-        swz = KMUL(KSUB_(a[3], a[1]), d);
-        sxy = KMUL(KADD(a[1], a[3]), d);
-        sxz = KMUL(KADD(a[2], a[6]), d);
-        syz = KMUL(KADD(a[5], a[7]), d);
-        /* Pivot 0, then overwritten where a later pivot won (last wins). */
-        w = VOP(sel)(p1, swx, hr);
-        x = VOP(sel)(p1, hr, swx);
-        y = VOP(sel)(p1, sxy, swy);
-        z = VOP(sel)(p1, sxz, swz);
-        w = VOP(sel)(p2, swy, w);
-        x = VOP(sel)(p2, sxy, x);
-        y = VOP(sel)(p2, hr, y);
-        z = VOP(sel)(p2, syz, z);
-        w = VOP(sel)(p3, swz, w);
-        x = VOP(sel)(p3, sxz, x);
-        y = VOP(sel)(p3, syz, y);
-        z = VOP(sel)(p3, hr, z);
-        /* normalize: |q|² >= 1/4 here (the pivot component is r/2 >= 1/2),
-         * so the core takes its plain branch; checked anyway. */
-        nrm = VOP(sqrt)(LOCAL(k_norm2)(w, x, y, z, &ok));
-        if (VOP(bits)(ok) != KFULL) {
-            KS(mat3_to_quat)(p, ms, o + i * os, os, VW);
-            continue;
-        }
-        w = VOP(div)(w, nrm);
-        x = VOP(div)(x, nrm);
-        y = VOP(div)(y, nrm);
-        z = VOP(div)(z, nrm);
-        LOCAL(k_canonical_sign)(&w, &x, &y, &z);
-        VOP(st4)(o + i * os, os, w, x, y, z);
     }
     if (i < n && n >= VW && o != mp) {
         LOCAL(k_mat3_to_quat)(mp + (n - VW) * ms, ms, o + (n - VW) * os, os, VW);
@@ -1511,3 +1578,4 @@ static void LOCAL(k_angular_distance)(const R *a, size_t as, const R *b, size_t 
 #undef KMUL
 #undef KNEGIF
 #undef KFULL
+#undef KGROUP
