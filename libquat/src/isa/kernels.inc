@@ -1456,6 +1456,95 @@ static void LOCAL(k_slerp_long)(const R *a, size_t as, const R *b, size_t bs, co
     LOCAL(k_slerp_gen)(a, as, b, bs, t, o, os, n, 0);
 }
 
+/* ---- slerp of one pair at many t (the track's segments) -----------------
+ * k_slerp_gen's shortest-path series branch split where its operands
+ * stop depending on t: the pair's part once per pair, the rest per block
+ * of VW parameters in [0, 1] with the pair's numbers broadcast. The same
+ * operations on the same numbers, so each element is k_slerp's bit for
+ * bit (where every t of its block lies in [0, 1], as u does on a track). */
+typedef struct LOCAL(k_arc_pair) {
+    R a[4], b[4]; /* unitized a; unitized b, negated when a·b < 0 */
+    R s[4], d[4]; /* a + b; b − a made orthogonal to s */
+    R cosa;       /* cos α of the half angle α */
+    int unit_ok;  /* both |q|² in [smallest normal, max] */
+    int arc_ok;   /* |s|², |d|² in range and |d| <= |s| */
+} LOCAL(k_arc_pair);
+
+static inline R LOCAL(k_lane0)(V v)
+{
+    R b[VW];
+    VOP(storeu)(b, v);
+    return b[0];
+}
+
+static void LOCAL(k_arc_pair_of)(Q qa, Q qb, LOCAL(k_arc_pair) *p)
+{
+    const V zero = VOP(set1)(RC(0.0)), half = VOP(set1)(RC(0.5));
+    V aw = VOP(set1)(qa.w), ax = VOP(set1)(qa.x), ay = VOP(set1)(qa.y), az = VOP(set1)(qa.z);
+    V bw = VOP(set1)(qb.w), bx = VOP(set1)(qb.x), by = VOP(set1)(qb.y), bz = VOP(set1)(qb.z);
+    V nab2, c, sw, sx, sy, sz, dw, dx, dy, dz, sn2, dn2, cn, cosa, e;
+    M ok, ok2, flip, arc_ok;
+    nab2 = KADD(LOCAL(k_unitize)(&aw, &ax, &ay, &az, &ok), LOCAL(k_unitize)(&bw, &bx, &by, &bz, &ok2));
+    ok = VOP(mand)(ok, ok2);
+    c = KADD(KADD(KADD(KMUL(aw, bw), KMUL(ax, bx)), KMUL(ay, by)), KMUL(az, bz));
+    flip = VOP(lt)(c, zero);
+    bw = KNEGIF(flip, bw);
+    bx = KNEGIF(flip, bx);
+    by = KNEGIF(flip, by);
+    bz = KNEGIF(flip, bz);
+    sw = KADD(aw, bw), sx = KADD(ax, bx), sy = KADD(ay, by), sz = KADD(az, bz);
+    dw = KSUB_(bw, aw), dx = KSUB_(bx, ax), dy = KSUB_(by, ay), dz = KSUB_(bz, az);
+    sn2 = LOCAL(k_norm2)(sw, sx, sy, sz, &arc_ok);
+    dn2 = LOCAL(k_norm2)(dw, dx, dy, dz, &ok2);
+    arc_ok = VOP(mand)(VOP(mand)(arc_ok, ok2), VOP(le)(dn2, sn2));
+    cn = KMUL(KNEGIF(flip, c), VOP(fnma)(half, nab2, VOP(set1)(RC(2.0))));
+    e = VOP(div)(KADD(KADD(KADD(KMUL(dw, sw), KMUL(dx, sx)), KMUL(dy, sy)), KMUL(dz, sz)), sn2);
+    dw = VOP(fnma)(e, sw, dw), dx = VOP(fnma)(e, sx, dx), dy = VOP(fnma)(e, sy, dy), dz = VOP(fnma)(e, sz, dz);
+    cosa = VOP(sqrt)(VOP(fma)(half, cn, half));
+    p->a[0] = LOCAL(k_lane0)(aw), p->a[1] = LOCAL(k_lane0)(ax);
+    p->a[2] = LOCAL(k_lane0)(ay), p->a[3] = LOCAL(k_lane0)(az);
+    p->b[0] = LOCAL(k_lane0)(bw), p->b[1] = LOCAL(k_lane0)(bx);
+    p->b[2] = LOCAL(k_lane0)(by), p->b[3] = LOCAL(k_lane0)(bz);
+    p->s[0] = LOCAL(k_lane0)(sw), p->s[1] = LOCAL(k_lane0)(sx);
+    p->s[2] = LOCAL(k_lane0)(sy), p->s[3] = LOCAL(k_lane0)(sz);
+    p->d[0] = LOCAL(k_lane0)(dw), p->d[1] = LOCAL(k_lane0)(dx);
+    p->d[2] = LOCAL(k_lane0)(dy), p->d[3] = LOCAL(k_lane0)(dz);
+    p->cosa = LOCAL(k_lane0)(cosa);
+    p->unit_ok = (int)(VOP(bits)(ok) & 1u);
+    p->arc_ok = (int)(VOP(bits)(arc_ok) & 1u);
+}
+
+/* One block: slerp(a, b, t[0..VW)) for the pair p, every t in [0, 1],
+ * stored at o (stride os). Returns 0 (nothing written) where k_slerp
+ * would hand the block to the scalar core. */
+static inline int LOCAL(k_arc_pair_block)(const LOCAL(k_arc_pair) *p, const R *t, R *o, size_t os)
+{
+    const V zero = VOP(set1)(RC(0.0)), one = VOP(set1)(RC(1.0));
+    const int rec = os == 4; /* t in the order k_st4o stores (k_ldo) */
+    const V tt = LOCAL(k_ldo)(rec, t), cosa = VOP(set1)(p->cosa);
+    const M at0 = VOP(eq)(tt, zero), at1 = VOP(eq)(tt, one);
+    V f, g, xf, rw, rx, ry, rz, rr;
+    M ok2;
+    if (!p->unit_ok || (!p->arc_ok && VOP(bits)(VOP(mor)(at0, at1)) != KFULL))
+        return 0;
+    LOCAL(k_arc_series)(KSUB_(KADD(tt, tt), one), KSUB_(cosa, one), &f, &g);
+    xf = KMUL(cosa, f);
+    rw = VOP(fma)(g, VOP(set1)(p->s[0]), KMUL(xf, VOP(set1)(p->d[0])));
+    rx = VOP(fma)(g, VOP(set1)(p->s[1]), KMUL(xf, VOP(set1)(p->d[1])));
+    ry = VOP(fma)(g, VOP(set1)(p->s[2]), KMUL(xf, VOP(set1)(p->d[2])));
+    rz = VOP(fma)(g, VOP(set1)(p->s[3]), KMUL(xf, VOP(set1)(p->d[3])));
+    rr = VOP(div)(one, VOP(sqrt)(LOCAL(k_norm2)(rw, rx, ry, rz, &ok2)));
+    rw = KMUL(rw, rr), rx = KMUL(rx, rr), ry = KMUL(ry, rr), rz = KMUL(rz, rr);
+    if (VOP(bits)(VOP(mor)(at0, at1)) != 0) {
+        rw = VOP(sel)(at0, VOP(set1)(p->a[0]), VOP(sel)(at1, VOP(set1)(p->b[0]), rw));
+        rx = VOP(sel)(at0, VOP(set1)(p->a[1]), VOP(sel)(at1, VOP(set1)(p->b[1]), rx));
+        ry = VOP(sel)(at0, VOP(set1)(p->a[2]), VOP(sel)(at1, VOP(set1)(p->b[2]), ry));
+        rz = VOP(sel)(at0, VOP(set1)(p->a[3]), VOP(sel)(at1, VOP(set1)(p->b[3]), rz));
+    }
+    LOCAL(k_st4o)(rec, o, os, rw, rx, ry, rz);
+    return 1;
+}
+
 /* ---- Euler angles → quaternion (lq_quat?_from_euler) --------------------
  * The core's product of the three axis rotations (cos h, sin h e_axis),
  * h = angle/2, in its order and rounding, with k_sincos for libm's sin and
