@@ -1457,13 +1457,14 @@ static void LOCAL(k_slerp_long)(const R *a, size_t as, const R *b, size_t bs, co
 }
 
 /* ---- slerp of one pair at many t (the track's segments) -----------------
- * k_slerp_gen's shortest-path series branch split where its operands
- * stop depending on t: the pair's part once per pair, the rest per block
- * of VW parameters in [0, 1] with the pair's numbers broadcast. The same
- * operations on the same numbers, so each element is k_slerp's bit for
- * bit (where every t of its block lies in [0, 1], as u does on a track). */
+ * k_slerp_gen's series branch split where its operands stop depending on
+ * t: the pair's part once per pair, the rest per block of VW parameters
+ * in [0, 1] with the pair's numbers broadcast. The same operations on the
+ * same numbers, so each element is k_slerp's (shortest) or
+ * k_slerp_long's bit for bit (where every t of its block lies in [0, 1],
+ * as u does on a track). */
 typedef struct LOCAL(k_arc_pair) {
-    R a[4], b[4]; /* unitized a; unitized b, negated when a·b < 0 */
+    R a[4], b[4]; /* unitized a; unitized b, negated when shortest and a·b < 0 */
     R s[4], d[4]; /* a + b; b − a made orthogonal to s */
     R cosa;       /* cos α of the half angle α */
     int unit_ok;  /* both |q|² in [smallest normal, max] */
@@ -1477,9 +1478,9 @@ static inline R LOCAL(k_lane0)(V v)
     return b[0];
 }
 
-static void LOCAL(k_arc_pair_of)(Q qa, Q qb, LOCAL(k_arc_pair) *p)
+static void LOCAL(k_arc_pair_of)(Q qa, Q qb, int shortest, LOCAL(k_arc_pair) *p)
 {
-    const V zero = VOP(set1)(RC(0.0)), half = VOP(set1)(RC(0.5));
+    const V zero = VOP(set1)(RC(0.0)), one = VOP(set1)(RC(1.0)), half = VOP(set1)(RC(0.5));
     V aw = VOP(set1)(qa.w), ax = VOP(set1)(qa.x), ay = VOP(set1)(qa.y), az = VOP(set1)(qa.z);
     V bw = VOP(set1)(qb.w), bx = VOP(set1)(qb.x), by = VOP(set1)(qb.y), bz = VOP(set1)(qb.z);
     V nab2, c, sw, sx, sy, sz, dw, dx, dy, dz, sn2, dn2, cn, cosa, e;
@@ -1487,7 +1488,7 @@ static void LOCAL(k_arc_pair_of)(Q qa, Q qb, LOCAL(k_arc_pair) *p)
     nab2 = KADD(LOCAL(k_unitize)(&aw, &ax, &ay, &az, &ok), LOCAL(k_unitize)(&bw, &bx, &by, &bz, &ok2));
     ok = VOP(mand)(ok, ok2);
     c = KADD(KADD(KADD(KMUL(aw, bw), KMUL(ax, bx)), KMUL(ay, by)), KMUL(az, bz));
-    flip = VOP(lt)(c, zero);
+    flip = shortest ? VOP(lt)(c, zero) : VOP(lt)(one, zero);
     bw = KNEGIF(flip, bw);
     bx = KNEGIF(flip, bx);
     by = KNEGIF(flip, by);
