@@ -125,11 +125,7 @@ static void LOCAL(k_sample_track)(const R *kt, const R *keys, size_t nk, lq_trac
             LOCAL(st_q)(qa + 4 * j, LOCAL(ld_q)(keys + 4 * k));
             LOCAL(st_q)(qb + 4 * j, LOCAL(ld_q)(keys + 4 * (k + 1)));
             if (method == LQ_TRACK_SQUAD) {
-                if (k != ctrl_k) {
-                    ctrl_a = LOCAL(track_control)(keys, nk, k);
-                    ctrl_b = LOCAL(track_control)(keys, nk, k + 1);
-                    ctrl_k = k;
-                }
+                LOCAL(track_controls)(keys, nk, k, &ctrl_k, &ctrl_a, &ctrl_b);
                 LOCAL(st_q)(ca + 4 * j, ctrl_a);
                 LOCAL(st_q)(cb + 4 * j, ctrl_b);
                 w[j] = RC(2.0) * u[j] * (RC(1.0) - u[j]);

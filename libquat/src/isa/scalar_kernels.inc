@@ -34,11 +34,7 @@ void KS(sample_track)(const R *kt, const R *keys, size_t nk, lq_track_interp met
             if (method == LQ_TRACK_NLERP) {
                 r = QF(nlerp)(a, b, u);
             } else if (method == LQ_TRACK_SQUAD) {
-                if (k != ctrl_k) {
-                    ctrl_a = LOCAL(track_control)(keys, nk, k);
-                    ctrl_b = LOCAL(track_control)(keys, nk, k + 1);
-                    ctrl_k = k;
-                }
+                LOCAL(track_controls)(keys, nk, k, &ctrl_k, &ctrl_a, &ctrl_b);
                 r = QF(squad)(a, ctrl_a, ctrl_b, b, u);
             } else {
                 r = QF(slerp)(a, b, u);

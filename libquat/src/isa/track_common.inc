@@ -22,6 +22,23 @@ static Q LOCAL(track_control)(const R *keys, size_t nk, size_t j)
     return QF(squad_control)(LOCAL(ld_q)(keys + 4 * jp), LOCAL(ld_q)(keys + 4 * j), LOCAL(ld_q)(keys + 4 * jn));
 }
 
+/* Squad's control points of segment k (those of keys k and k + 1) in
+ * *ca and *cb, for the segment *ctrl_k they hold ((size_t)−1: none yet):
+ * kept when k is that segment, and when k is the next one the second
+ * becomes the first, so samples in time order compute one control point
+ * per segment instead of two. */
+static void LOCAL(track_controls)(const R *keys, size_t nk, size_t k, size_t *ctrl_k, Q *ca, Q *cb)
+{
+    if (k == *ctrl_k)
+        return;
+    if (*ctrl_k != (size_t)-1 && k == *ctrl_k + 1)
+        *ca = *cb;
+    else
+        *ca = LOCAL(track_control)(keys, nk, k);
+    *cb = LOCAL(track_control)(keys, nk, k + 1);
+    *ctrl_k = k;
+}
+
 /* Segment k (key_times[k] <= t < key_times[k+1]) by bisection, and the
  * local parameter u; clamped to u = 0 / u = 1 outside the track. */
 static size_t LOCAL(track_segment)(const R *kt, size_t nk, R t, R *u)
