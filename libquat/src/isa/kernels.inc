@@ -1332,6 +1332,65 @@ static inline void LOCAL(k_arc_series)(V u, V w, V *sin_ratio, V *cos_u)
 #undef K_SER_G
 #undef K_SER_STEP
 
+/* slerp's start on a block of pairs (a, b): both unitized (*ok: both
+ * |q|² in range; *nab2: the two |q|² as k_unitize returns them), b
+ * negated where shortest and a·b < 0 (*cf: the rounded a·b with the same
+ * sign), s = a + b and d = b − a with their squared norms (*arc_ok: both
+ * in range). Shared by k_slerp_gen and k_arc_pair_of, which must agree
+ * bit for bit. */
+static inline void LOCAL(k_arc_start)(V *aw, V *ax, V *ay, V *az, V *bw, V *bx, V *by, V *bz, int shortest, M *ok,
+                                      V *nab2, V *cf, V s[4], V d[4], V *sn2, V *dn2, M *arc_ok)
+{
+    const V zero = VOP(set1)(RC(0.0)), one = VOP(set1)(RC(1.0));
+    M ok2, flip;
+    V c;
+    *nab2 = KADD(LOCAL(k_unitize)(aw, ax, ay, az, ok), LOCAL(k_unitize)(bw, bx, by, bz, &ok2));
+    *ok = VOP(mand)(*ok, ok2);
+    c = KADD(KADD(KADD(KMUL(*aw, *bw), KMUL(*ax, *bx)), KMUL(*ay, *by)), KMUL(*az, *bz));
+    flip = shortest ? VOP(lt)(c, zero) : VOP(lt)(one, zero);
+    *bw = KNEGIF(flip, *bw);
+    *bx = KNEGIF(flip, *bx);
+    *by = KNEGIF(flip, *by);
+    *bz = KNEGIF(flip, *bz);
+    *cf = KNEGIF(flip, c);
+    s[0] = KADD(*aw, *bw), s[1] = KADD(*ax, *bx), s[2] = KADD(*ay, *by), s[3] = KADD(*az, *bz);
+    d[0] = KSUB_(*bw, *aw), d[1] = KSUB_(*bx, *ax), d[2] = KSUB_(*by, *ay), d[3] = KSUB_(*bz, *az);
+    *sn2 = LOCAL(k_norm2)(s[0], s[1], s[2], s[3], arc_ok);
+    *dn2 = LOCAL(k_norm2)(d[0], d[1], d[2], d[3], &ok2);
+    *arc_ok = VOP(mand)(*arc_ok, ok2);
+}
+
+/* The series branch's part that depends on the pair alone: cos α of the
+ * half angle (returned) and d made orthogonal to s (d' = d − (d·s/|s|²) s,
+ * in place). cf and nab2 as k_arc_start gives them. */
+static inline V LOCAL(k_arc_cos_orth)(V cf, V nab2, V sn2, const V s[4], V d[4])
+{
+    const V half = VOP(set1)(RC(0.5));
+    const V cn = KMUL(cf, VOP(fnma)(half, nab2, VOP(set1)(RC(2.0))));
+    const V e = VOP(div)(KADD(KADD(KADD(KMUL(d[0], s[0]), KMUL(d[1], s[1])), KMUL(d[2], s[2])), KMUL(d[3], s[3])), sn2);
+    int c;
+    for (c = 0; c < 4; ++c)
+        d[c] = VOP(fnma)(e, s[c], d[c]);
+    return VOP(sqrt)(VOP(fma)(half, cn, half));
+}
+
+/* The series branch at t (every t of the block in [0, 1]), from the
+ * pair's part: r = G s + cos α F d' (k_arc_series at the phase 2t − 1),
+ * and 1/|r| returned. |r|² is about |s|², in [2, 4] when the pair's
+ * checks pass. */
+static inline V LOCAL(k_arc_at)(V tt, V cosa, const V s[4], const V d[4], V r[4])
+{
+    const V one = VOP(set1)(RC(1.0));
+    V f, g, xf;
+    M ok2;
+    int c;
+    LOCAL(k_arc_series)(KSUB_(KADD(tt, tt), one), KSUB_(cosa, one), &f, &g);
+    xf = KMUL(cosa, f);
+    for (c = 0; c < 4; ++c)
+        r[c] = VOP(fma)(g, s[c], KMUL(xf, d[c]));
+    return VOP(div)(one, VOP(sqrt)(LOCAL(k_norm2)(r[0], r[1], r[2], r[3], &ok2)));
+}
+
 /* One element through the scalar core. */
 static inline Q LOCAL(k_slerp1)(Q a, Q b, R t, int shortest)
 {
@@ -1350,26 +1409,15 @@ static inline void LOCAL(k_slerp_gen)(const R *a, size_t as, const R *b, size_t 
     const int rec = as == 4 && bs == 4 && os == 4;
     for (; i + VW <= n; i += VW) {
         V aw, ax, ay, az, bw, bx, by, bz, tt = LOCAL(k_ldo)(rec, t + i);
-        V sw, sx, sy, sz, dw, dx, dy, dz, sn2, dn2, sn, dn, omega, phi, sp, cp, rs, rd, k, rn2, rr, rw, rx, ry, rz, c, nab2;
-        M ok, ok2, flip, at0, at1, arc_ok;
+        V sw, sx, sy, sz, dw, dx, dy, dz, sn2, dn2, sn, dn, omega, phi, sp, cp, rs, rd, k, rn2, rr, rw, rx, ry, rz, cf, nab2;
+        V sv[4], dv[4];
+        M ok, ok2, at0, at1, arc_ok;
         LOCAL(k_ld4o)(rec, a + i * as, as, &aw, &ax, &ay, &az);
         LOCAL(k_ld4o)(rec, b + i * bs, bs, &bw, &bx, &by, &bz);
-        nab2 = KADD(LOCAL(k_unitize)(&aw, &ax, &ay, &az, &ok), LOCAL(k_unitize)(&bw, &bx, &by, &bz, &ok2));
-        ok = VOP(mand)(ok, ok2);
-        c = KADD(KADD(KADD(KMUL(aw, bw), KMUL(ax, bx)), KMUL(ay, by)), KMUL(az, bz));
-        flip = shortest ? VOP(lt)(c, zero) : VOP(lt)(one, zero);
-        bw = KNEGIF(flip, bw);
-        bx = KNEGIF(flip, bx);
-        by = KNEGIF(flip, by);
-        bz = KNEGIF(flip, bz);
+        /* arc(a, b, t) */
+        LOCAL(k_arc_start)(&aw, &ax, &ay, &az, &bw, &bx, &by, &bz, shortest, &ok, &nab2, &cf, sv, dv, &sn2, &dn2, &arc_ok);
         at0 = VOP(eq)(tt, zero);
         at1 = VOP(eq)(tt, one);
-        /* arc(a, b, t) */
-        sw = KADD(aw, bw), sx = KADD(ax, bx), sy = KADD(ay, by), sz = KADD(az, bz);
-        dw = KSUB_(bw, aw), dx = KSUB_(bx, ax), dy = KSUB_(by, ay), dz = KSUB_(bz, az);
-        sn2 = LOCAL(k_norm2)(sw, sx, sy, sz, &arc_ok);
-        dn2 = LOCAL(k_norm2)(dw, dx, dy, dz, &ok2);
-        arc_ok = VOP(mand)(arc_ok, ok2);
         if (VOP(bits)(VOP(mand)(VOP(le)(zero, tt), VOP(le)(tt, one))) == KFULL) {
             /* Every t in [0, 1], so the phase u = 2t − 1 is in [−1, 1]. With
              * α the half angle, cos α = √((1 + a·b)/2) (a·b divided by
@@ -1379,21 +1427,13 @@ static inline void LOCAL(k_slerp_gen)(const R *a, size_t as, const R *b, size_t 
              * for unit a and b, proportional to cos(uα)·s + cos α·(sin(uα)
              * / sin α)·d': the two coefficients of k_arc_series, with no
              * atan, sin or cos on the way. Renormalised as in the core. */
-            const V cn = KMUL(KNEGIF(flip, c), VOP(fnma)(half, nab2, VOP(set1)(RC(2.0))));
-            V cosa, f, g, e, xf;
+            V r[4];
             arc_ok = VOP(mand)(arc_ok, VOP(le)(dn2, sn2));
-            cosa = VOP(sqrt)(VOP(fma)(half, cn, half));
-            LOCAL(k_arc_series)(KSUB_(KADD(tt, tt), one), KSUB_(cosa, one), &f, &g);
-            e = VOP(div)(KADD(KADD(KADD(KMUL(dw, sw), KMUL(dx, sx)), KMUL(dy, sy)), KMUL(dz, sz)), sn2);
-            dw = VOP(fnma)(e, sw, dw), dx = VOP(fnma)(e, sx, dx), dy = VOP(fnma)(e, sy, dy), dz = VOP(fnma)(e, sz, dz);
-            xf = KMUL(cosa, f);
-            rw = VOP(fma)(g, sw, KMUL(xf, dw));
-            rx = VOP(fma)(g, sx, KMUL(xf, dx));
-            ry = VOP(fma)(g, sy, KMUL(xf, dy));
-            rz = VOP(fma)(g, sz, KMUL(xf, dz));
-            /* |r|² is about |s|², in [2, 4] when the checks above pass. */
-            rr = VOP(div)(one, VOP(sqrt)(LOCAL(k_norm2)(rw, rx, ry, rz, &ok2)));
+            rr = LOCAL(k_arc_at)(tt, LOCAL(k_arc_cos_orth)(cf, nab2, sn2, sv, dv), sv, dv, r);
+            rw = r[0], rx = r[1], ry = r[2], rz = r[3];
         } else {
+            sw = sv[0], sx = sv[1], sy = sv[2], sz = sv[3];
+            dw = dv[0], dx = dv[1], dy = dv[2], dz = dv[3];
             sn = VOP(sqrt)(sn2);
             dn = VOP(sqrt)(dn2);
             arc_ok = VOP(mand)(arc_ok, VOP(le)(dn, sn));
@@ -1480,36 +1520,22 @@ static inline R LOCAL(k_lane0)(V v)
 
 static void LOCAL(k_arc_pair_of)(Q qa, Q qb, int shortest, LOCAL(k_arc_pair) *p)
 {
-    const V zero = VOP(set1)(RC(0.0)), one = VOP(set1)(RC(1.0)), half = VOP(set1)(RC(0.5));
     V aw = VOP(set1)(qa.w), ax = VOP(set1)(qa.x), ay = VOP(set1)(qa.y), az = VOP(set1)(qa.z);
     V bw = VOP(set1)(qb.w), bx = VOP(set1)(qb.x), by = VOP(set1)(qb.y), bz = VOP(set1)(qb.z);
-    V nab2, c, sw, sx, sy, sz, dw, dx, dy, dz, sn2, dn2, cn, cosa, e;
-    M ok, ok2, flip, arc_ok;
-    nab2 = KADD(LOCAL(k_unitize)(&aw, &ax, &ay, &az, &ok), LOCAL(k_unitize)(&bw, &bx, &by, &bz, &ok2));
-    ok = VOP(mand)(ok, ok2);
-    c = KADD(KADD(KADD(KMUL(aw, bw), KMUL(ax, bx)), KMUL(ay, by)), KMUL(az, bz));
-    flip = shortest ? VOP(lt)(c, zero) : VOP(lt)(one, zero);
-    bw = KNEGIF(flip, bw);
-    bx = KNEGIF(flip, bx);
-    by = KNEGIF(flip, by);
-    bz = KNEGIF(flip, bz);
-    sw = KADD(aw, bw), sx = KADD(ax, bx), sy = KADD(ay, by), sz = KADD(az, bz);
-    dw = KSUB_(bw, aw), dx = KSUB_(bx, ax), dy = KSUB_(by, ay), dz = KSUB_(bz, az);
-    sn2 = LOCAL(k_norm2)(sw, sx, sy, sz, &arc_ok);
-    dn2 = LOCAL(k_norm2)(dw, dx, dy, dz, &ok2);
-    arc_ok = VOP(mand)(VOP(mand)(arc_ok, ok2), VOP(le)(dn2, sn2));
-    cn = KMUL(KNEGIF(flip, c), VOP(fnma)(half, nab2, VOP(set1)(RC(2.0))));
-    e = VOP(div)(KADD(KADD(KADD(KMUL(dw, sw), KMUL(dx, sx)), KMUL(dy, sy)), KMUL(dz, sz)), sn2);
-    dw = VOP(fnma)(e, sw, dw), dx = VOP(fnma)(e, sx, dx), dy = VOP(fnma)(e, sy, dy), dz = VOP(fnma)(e, sz, dz);
-    cosa = VOP(sqrt)(VOP(fma)(half, cn, half));
+    V nab2, cf, sv[4], dv[4], sn2, dn2, cosa;
+    M ok, arc_ok;
+    int c;
+    LOCAL(k_arc_start)(&aw, &ax, &ay, &az, &bw, &bx, &by, &bz, shortest, &ok, &nab2, &cf, sv, dv, &sn2, &dn2, &arc_ok);
+    arc_ok = VOP(mand)(arc_ok, VOP(le)(dn2, sn2));
+    cosa = LOCAL(k_arc_cos_orth)(cf, nab2, sn2, sv, dv);
     p->a[0] = LOCAL(k_lane0)(aw), p->a[1] = LOCAL(k_lane0)(ax);
     p->a[2] = LOCAL(k_lane0)(ay), p->a[3] = LOCAL(k_lane0)(az);
     p->b[0] = LOCAL(k_lane0)(bw), p->b[1] = LOCAL(k_lane0)(bx);
     p->b[2] = LOCAL(k_lane0)(by), p->b[3] = LOCAL(k_lane0)(bz);
-    p->s[0] = LOCAL(k_lane0)(sw), p->s[1] = LOCAL(k_lane0)(sx);
-    p->s[2] = LOCAL(k_lane0)(sy), p->s[3] = LOCAL(k_lane0)(sz);
-    p->d[0] = LOCAL(k_lane0)(dw), p->d[1] = LOCAL(k_lane0)(dx);
-    p->d[2] = LOCAL(k_lane0)(dy), p->d[3] = LOCAL(k_lane0)(dz);
+    for (c = 0; c < 4; ++c) {
+        p->s[c] = LOCAL(k_lane0)(sv[c]);
+        p->d[c] = LOCAL(k_lane0)(dv[c]);
+    }
     p->cosa = LOCAL(k_lane0)(cosa);
     p->unit_ok = (int)(VOP(bits)(ok) & 1u);
     p->arc_ok = (int)(VOP(bits)(arc_ok) & 1u);
@@ -1522,20 +1548,18 @@ static inline int LOCAL(k_arc_pair_block)(const LOCAL(k_arc_pair) *p, const R *t
 {
     const V zero = VOP(set1)(RC(0.0)), one = VOP(set1)(RC(1.0));
     const int rec = os == 4; /* t in the order k_st4o stores (k_ldo) */
-    const V tt = LOCAL(k_ldo)(rec, t), cosa = VOP(set1)(p->cosa);
+    const V tt = LOCAL(k_ldo)(rec, t);
     const M at0 = VOP(eq)(tt, zero), at1 = VOP(eq)(tt, one);
-    V f, g, xf, rw, rx, ry, rz, rr;
-    M ok2;
+    V sv[4], dv[4], r[4], rr, rw, rx, ry, rz;
+    int c;
     if (!p->unit_ok || (!p->arc_ok && VOP(bits)(VOP(mor)(at0, at1)) != KFULL))
         return 0;
-    LOCAL(k_arc_series)(KSUB_(KADD(tt, tt), one), KSUB_(cosa, one), &f, &g);
-    xf = KMUL(cosa, f);
-    rw = VOP(fma)(g, VOP(set1)(p->s[0]), KMUL(xf, VOP(set1)(p->d[0])));
-    rx = VOP(fma)(g, VOP(set1)(p->s[1]), KMUL(xf, VOP(set1)(p->d[1])));
-    ry = VOP(fma)(g, VOP(set1)(p->s[2]), KMUL(xf, VOP(set1)(p->d[2])));
-    rz = VOP(fma)(g, VOP(set1)(p->s[3]), KMUL(xf, VOP(set1)(p->d[3])));
-    rr = VOP(div)(one, VOP(sqrt)(LOCAL(k_norm2)(rw, rx, ry, rz, &ok2)));
-    rw = KMUL(rw, rr), rx = KMUL(rx, rr), ry = KMUL(ry, rr), rz = KMUL(rz, rr);
+    for (c = 0; c < 4; ++c) {
+        sv[c] = VOP(set1)(p->s[c]);
+        dv[c] = VOP(set1)(p->d[c]);
+    }
+    rr = LOCAL(k_arc_at)(tt, VOP(set1)(p->cosa), sv, dv, r);
+    rw = KMUL(r[0], rr), rx = KMUL(r[1], rr), ry = KMUL(r[2], rr), rz = KMUL(r[3], rr);
     if (VOP(bits)(VOP(mor)(at0, at1)) != 0) {
         rw = VOP(sel)(at0, VOP(set1)(p->a[0]), VOP(sel)(at1, VOP(set1)(p->b[0]), rw));
         rx = VOP(sel)(at0, VOP(set1)(p->a[1]), VOP(sel)(at1, VOP(set1)(p->b[1]), rx));
