@@ -831,7 +831,6 @@ static void LOCAL(k_to_mat4)(const R *q, size_t qs, R *o, size_t os, size_t n)
     LOCAL(k_to_mat_gen)(q, qs, o, os, n, 4);
 }
 
-
 /* ---- 4×4 transforms of points and directions (lq_mat4?_transform_*) ---- */
 
 /* The scalar core's sums, left to right: m[r][0] x + m[r][1] y + m[r][2] z
@@ -1360,15 +1359,17 @@ static inline void LOCAL(k_arc_start)(V *aw, V *ax, V *ay, V *az, V *bw, V *bx, 
     *arc_ok = VOP(mand)(*arc_ok, ok2);
 }
 
-/* The series branch's part that depends on the pair alone: cos α of the
- * half angle (returned) and d made orthogonal to s (d' = d − (d·s/|s|²) s,
- * in place). cf and nab2 as k_arc_start gives them. */
-static inline V LOCAL(k_arc_cos_orth)(V cf, V nab2, V sn2, const V s[4], V d[4])
+/* The series branch's part that depends on the pair alone: its check
+ * |d|² <= |s|² (added to *arc_ok), cos α of the half angle (returned) and
+ * d made orthogonal to s (d' = d − (d·s/|s|²) s, in place). cf, nab2,
+ * sn2 and dn2 as k_arc_start gives them. */
+static inline V LOCAL(k_arc_cos_orth)(V cf, V nab2, V sn2, V dn2, const V s[4], V d[4], M *arc_ok)
 {
     const V half = VOP(set1)(RC(0.5));
     const V cn = KMUL(cf, VOP(fnma)(half, nab2, VOP(set1)(RC(2.0))));
     const V e = VOP(div)(KADD(KADD(KADD(KMUL(d[0], s[0]), KMUL(d[1], s[1])), KMUL(d[2], s[2])), KMUL(d[3], s[3])), sn2);
     int c;
+    *arc_ok = VOP(mand)(*arc_ok, VOP(le)(dn2, sn2));
     for (c = 0; c < 4; ++c)
         d[c] = VOP(fnma)(e, s[c], d[c]);
     return VOP(sqrt)(VOP(fma)(half, cn, half));
@@ -1428,8 +1429,7 @@ static inline void LOCAL(k_slerp_gen)(const R *a, size_t as, const R *b, size_t 
              * / sin α)·d': the two coefficients of k_arc_series, with no
              * atan, sin or cos on the way. Renormalised as in the core. */
             V r[4];
-            arc_ok = VOP(mand)(arc_ok, VOP(le)(dn2, sn2));
-            rr = LOCAL(k_arc_at)(tt, LOCAL(k_arc_cos_orth)(cf, nab2, sn2, sv, dv), sv, dv, r);
+            rr = LOCAL(k_arc_at)(tt, LOCAL(k_arc_cos_orth)(cf, nab2, sn2, dn2, sv, dv, &arc_ok), sv, dv, r);
             rw = r[0], rx = r[1], ry = r[2], rz = r[3];
         } else {
             sw = sv[0], sx = sv[1], sy = sv[2], sz = sv[3];
@@ -1526,8 +1526,7 @@ static void LOCAL(k_arc_pair_of)(Q qa, Q qb, int shortest, LOCAL(k_arc_pair) *p)
     M ok, arc_ok;
     int c;
     LOCAL(k_arc_start)(&aw, &ax, &ay, &az, &bw, &bx, &by, &bz, shortest, &ok, &nab2, &cf, sv, dv, &sn2, &dn2, &arc_ok);
-    arc_ok = VOP(mand)(arc_ok, VOP(le)(dn2, sn2));
-    cosa = LOCAL(k_arc_cos_orth)(cf, nab2, sn2, sv, dv);
+    cosa = LOCAL(k_arc_cos_orth)(cf, nab2, sn2, dn2, sv, dv, &arc_ok);
     p->a[0] = LOCAL(k_lane0)(aw), p->a[1] = LOCAL(k_lane0)(ax);
     p->a[2] = LOCAL(k_lane0)(ay), p->a[3] = LOCAL(k_lane0)(az);
     p->b[0] = LOCAL(k_lane0)(bw), p->b[1] = LOCAL(k_lane0)(bx);

@@ -50,15 +50,23 @@ typedef struct LOCAL(track_pair) {
  * k_slerp_gen on the samples' ends in a and b. filled: a and b hold every
  * sample's ends already; else the ends are keys k and k + 1, and a and b
  * are scratch filled where needed. */
+/* Samples [from, from + count) of a and b: the ends of their segments. */
+static void LOCAL(track_fill_ends)(const size_t *seg, const R *keys, R *a, R *b, size_t from, size_t count)
+{
+    size_t l;
+    for (l = from; l < from + count; ++l) {
+        LOCAL(st_q)(a + 4 * l, LOCAL(ld_q)(keys + 4 * seg[l]));
+        LOCAL(st_q)(b + 4 * l, LOCAL(ld_q)(keys + 4 * (seg[l] + 1)));
+    }
+}
+
 static void LOCAL(track_arc)(const size_t *seg, size_t m, const R *u, const R *keys, R *a, R *b, int filled,
                              int shortest, R *o, size_t os, LOCAL(track_pair) *cache)
 {
     size_t b0 = 0, l;
     if (m < VW) {
-        for (l = 0; !filled && l < m; ++l) {
-            LOCAL(st_q)(a + 4 * l, LOCAL(ld_q)(keys + 4 * seg[l]));
-            LOCAL(st_q)(b + 4 * l, LOCAL(ld_q)(keys + 4 * (seg[l] + 1)));
-        }
+        if (!filled)
+            LOCAL(track_fill_ends)(seg, keys, a, b, 0, m);
         if (shortest)
             LOCAL(k_slerp)(a, 4, b, 4, u, o, os, m);
         else
@@ -75,10 +83,8 @@ static void LOCAL(track_arc)(const size_t *seg, size_t m, const R *u, const R *k
             cache->k = k;
         }
         if (l < VW || !LOCAL(k_arc_pair_block)(&cache->p, u + b0, o + b0 * os, os)) {
-            for (l = 0; !filled && l < VW; ++l) {
-                LOCAL(st_q)(a + 4 * (b0 + l), LOCAL(ld_q)(keys + 4 * seg[b0 + l]));
-                LOCAL(st_q)(b + 4 * (b0 + l), LOCAL(ld_q)(keys + 4 * (seg[b0 + l] + 1)));
-            }
+            if (!filled)
+                LOCAL(track_fill_ends)(seg, keys, a, b, b0, VW);
             if (shortest)
                 LOCAL(k_slerp)(a + 4 * b0, 4, b + 4 * b0, 4, u + b0, o + b0 * os, os, VW);
             else
