@@ -1,13 +1,17 @@
 // test_batch_large.cpp — paths the small-n sweep of test_batch_ops does
 // not reach: rotate's streaming stores (an output of 8 MiB or more, into
 // a separate array, with the output start misaligned so that the kernel's
-// scalar prologue runs); to_mat3's packed stores (numbers written ahead
-// of a matrix are overwritten later and never past the last one); squad
+// scalar prologue runs); the streamed chunks of to_mat3, to_mat4,
+// normalize, conjugate, inverse, mul, nlerp and rotate_each (the same
+// sizes, misaligned starts, special lanes in the chunks); to_mat3's packed
+// stores (numbers written ahead of a matrix are overwritten later and
+// never past the last one); squad
 // track sampling with times in order (control points reused across a
 // segment); make_continuous on packed arrays; double angular_distance at
 // small angles. Bound: bit-identical to the scalar core, as in
 // test_batch_ops, except, under a SIMD ISA, squad (24ε per component) and
 // angular_distance (relative 4ε in double, one float ulp in float; batch.h).
+#include <functional>
 #include <type_traits>
 
 #include "simd_support.h"
@@ -17,11 +21,25 @@ namespace {
 template <class T> struct Api;
 template <> struct Api<float> {
     static constexpr auto rotate = lq_batchf_rotate;
+    static constexpr auto to_mat4 = lq_batchf_to_mat4;
+    static constexpr auto normalize = lq_batchf_normalize;
+    static constexpr auto conj = lq_batchf_conj;
+    static constexpr auto inverse = lq_batchf_inverse;
+    static constexpr auto mul = lq_batchf_mul;
+    static constexpr auto nlerp = lq_batchf_nlerp;
+    static constexpr auto rotate_each = lq_batchf_rotate_each;
     static constexpr auto to_mat3 = lq_batchf_to_mat3;
     static constexpr auto track = lq_batchf_sample_track;
 };
 template <> struct Api<double> {
     static constexpr auto rotate = lq_batchd_rotate;
+    static constexpr auto to_mat4 = lq_batchd_to_mat4;
+    static constexpr auto normalize = lq_batchd_normalize;
+    static constexpr auto conj = lq_batchd_conj;
+    static constexpr auto inverse = lq_batchd_inverse;
+    static constexpr auto mul = lq_batchd_mul;
+    static constexpr auto nlerp = lq_batchd_nlerp;
+    static constexpr auto rotate_each = lq_batchd_rotate_each;
     static constexpr auto to_mat3 = lq_batchd_to_mat3;
     static constexpr auto track = lq_batchd_sample_track;
 };
@@ -60,6 +78,122 @@ template <class T> void check_rotate_streaming()
         for (std::size_t k = 0; k < 3 * n; ++k)
             ASSERT_TRUE(lq::simd::same_value(w[k], expect[k])) << "in place: number " << k;
     });
+}
+
+// Under every ISA, a streamed op's n records (cnt numbers each, written
+// by batch into the given output) at 0 to 3 numbers past a 64-byte
+// boundary: bit for bit `expect` (the scalar core), nothing past the end.
+template <class T>
+void check_streamed(const char *name, std::size_t cnt, std::size_t n, const std::vector<T> &expect,
+                    const std::function<lq_status(T *)> &batch)
+{
+    lq::simd::for_each_isa([&](lq_isa) {
+        for (std::size_t mis = 0; mis < 4; ++mis) {
+            lq::simd::Buffer<T> out(cnt * n + 1, mis, lq::simd::sentinel<T>());
+            ASSERT_EQ(batch(out.data()), LQ_OK) << name;
+            for (std::size_t k = 0; k < cnt * n; ++k)
+                ASSERT_TRUE(lq::simd::same_value(out[k], expect[k]))
+                    << name << ", misaligned by " << mis << ": number " << k << " (element " << k / cnt << ") is "
+                    << out[k] << ", scalar core gives " << expect[k];
+            EXPECT_EQ(out[cnt * n], lq::simd::sentinel<T>()) << name << ": written past the end";
+        }
+    });
+}
+
+// The quaternion → quaternion / matrix ops stream an output of 8 MiB or
+// more in chunks (kernels.inc, k_unary_streamed). n is the smallest count
+// that streams a quaternion output, plus a tail that is not a whole chunk;
+// the inputs carry NaN, infinite, zero and huge lanes, which send their
+// blocks inside a chunk to the scalar core. Each output starts 0 to 3
+// numbers past a 64-byte boundary (the records before the first aligned
+// one are stored as usual) and must equal the scalar core bit for bit,
+// with nothing written past its end.
+template <class T> void check_unary_streaming()
+{
+    const std::size_t n = (std::size_t(8) << 20) / (4 * sizeof(T)) + 37;
+    const int kinds[] = {lq::simd::kClean, lq::simd::kNaN, lq::simd::kPosInf, lq::simd::kZero, lq::simd::kHuge};
+    std::mt19937_64 g = lq::test::rng(4343);
+    std::vector<T> q(4 * n);
+    for (std::size_t i = 0; i < n; ++i)
+        lq::simd::gen_numbers<T>(g, i, kinds[(i / 1000) % 5], q.data() + 4 * i, 4, true);
+    struct Op {
+        const char *name;
+        std::size_t cnt;
+        lq_status (*batch)(const T *, std::size_t, T *, std::size_t, std::size_t);
+        void (*core)(const T *, T *);
+    };
+    const Op ops[] = {
+        {"to_mat3", 9, Api<T>::to_mat3,
+         [](const T *p, T *o) {
+             const auto m = lq::simd::core_to_mat3(lq::simd::ldq(p));
+             std::memcpy(o, &m.m[0][0], 9 * sizeof(T));
+         }},
+        {"to_mat4", 16, Api<T>::to_mat4,
+         [](const T *p, T *o) {
+             const auto m = lq::simd::core_to_mat4(lq::simd::ldq(p));
+             std::memcpy(o, &m.m[0][0], 16 * sizeof(T));
+         }},
+        {"normalize", 4, Api<T>::normalize,
+         [](const T *p, T *o) { lq::simd::stq(o, lq::simd::core_normalize(lq::simd::ldq(p))); }},
+        {"conj", 4, Api<T>::conj, [](const T *p, T *o) { lq::simd::stq(o, lq::simd::core_conj(lq::simd::ldq(p))); }},
+        {"inverse", 4, Api<T>::inverse,
+         [](const T *p, T *o) { lq::simd::stq(o, lq::simd::core_inverse(lq::simd::ldq(p))); }},
+    };
+    for (const Op &op : ops) {
+        std::vector<T> expect(op.cnt * n);
+        for (std::size_t i = 0; i < n; ++i)
+            op.core(q.data() + 4 * i, expect.data() + op.cnt * i);
+        check_streamed<T>(op.name, op.cnt, n, expect,
+                          [&](T *o) { return op.batch(q.data(), 0, o, 0, n); });
+    }
+}
+
+// The same for the streamed ops with two inputs (and nlerp's t): n streams
+// rotate_each's 3-number output, so the quaternion outputs too. t has
+// the endpoints 0 and 1 (the scalar core's own branch) and NaN in some
+// elements.
+template <class T> void check_pair_streaming()
+{
+    const std::size_t n = (std::size_t(8) << 20) / (3 * sizeof(T)) + 37;
+    const int kinds[] = {lq::simd::kClean, lq::simd::kNaN, lq::simd::kNegInf, lq::simd::kZero, lq::simd::kHuge};
+    std::mt19937_64 g = lq::test::rng(4444);
+    std::vector<T> a(4 * n), b(4 * n), v(3 * n), t(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const int kind = kinds[(i / 1000) % 5];
+        lq::simd::gen_numbers<T>(g, i, kind, a.data() + 4 * i, 4, true);
+        lq::simd::gen_numbers<T>(g, i + 7, kind, b.data() + 4 * i, 4, true);
+        lq::simd::gen_numbers<T>(g, i, kind, v.data() + 3 * i, 3, false);
+        t[i] = i % 97 == 3 ? T(0) : i % 97 == 4 ? T(1) : i % 997 == 5 ? std::numeric_limits<T>::quiet_NaN()
+                                                                       : static_cast<T>(lq::test::uniform(g, 0, 1));
+    }
+    struct Op {
+        const char *name;
+        std::size_t cnt;
+        std::function<lq_status(T *)> batch;
+        std::function<void(std::size_t, T *)> core;
+    };
+    const Op ops[] = {
+        {"mul", 4, [&](T *o) { return Api<T>::mul(a.data(), 0, b.data(), 0, o, 0, n); },
+         [&](std::size_t i, T *o) {
+             lq::simd::stq(o, lq::simd::core_mul(lq::simd::ldq(a.data() + 4 * i), lq::simd::ldq(b.data() + 4 * i)));
+         }},
+        {"nlerp", 4, [&](T *o) { return Api<T>::nlerp(a.data(), 0, b.data(), 0, t.data(), o, 0, n); },
+         [&](std::size_t i, T *o) {
+             lq::simd::stq(o, lq::simd::core_nlerp(lq::simd::ldq(a.data() + 4 * i), lq::simd::ldq(b.data() + 4 * i),
+                                                   t[i]));
+         }},
+        {"rotate_each", 3, [&](T *o) { return Api<T>::rotate_each(a.data(), 0, v.data(), 0, o, 0, n); },
+         [&](std::size_t i, T *o) {
+             lq::simd::stv(o,
+                           lq::simd::core_rotate(lq::simd::ldq(a.data() + 4 * i), lq::simd::ldv(v.data() + 3 * i)));
+         }},
+    };
+    for (const Op &op : ops) {
+        std::vector<T> expect(op.cnt * n);
+        for (std::size_t i = 0; i < n; ++i)
+            op.core(i, expect.data() + op.cnt * i);
+        check_streamed<T>(op.name, op.cnt, n, expect, op.batch);
+    }
 }
 
 template <class T> void check_to_mat3_packed_end()
@@ -240,6 +374,10 @@ TEST(BatchLarge, ContinuousPackedFloat) { check_continuous_packed<float>(); }
 TEST(BatchLarge, ContinuousPackedDouble) { check_continuous_packed<double>(); }
 TEST(BatchLarge, RotateStreamingFloat) { check_rotate_streaming<float>(); }
 TEST(BatchLarge, RotateStreamingDouble) { check_rotate_streaming<double>(); }
+TEST(BatchLarge, UnaryStreamingFloat) { check_unary_streaming<float>(); }
+TEST(BatchLarge, UnaryStreamingDouble) { check_unary_streaming<double>(); }
+TEST(BatchLarge, PairStreamingFloat) { check_pair_streaming<float>(); }
+TEST(BatchLarge, PairStreamingDouble) { check_pair_streaming<double>(); }
 TEST(BatchLarge, ToMat3PackedEndFloat) { check_to_mat3_packed_end<float>(); }
 TEST(BatchLarge, ToMat3PackedEndDouble) { check_to_mat3_packed_end<double>(); }
 TEST(BatchLarge, SquadSortedTimesFloat) { check_squad_sorted_times<float>(); }

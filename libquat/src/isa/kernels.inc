@@ -12,7 +12,9 @@
  * instead use the shim's record order, k_ld4o, or its products of whole
  * records, VQREC); the n % VW tail runs
  * as one more block on padded copies (k_tail_in). Rotating a large packed array into a separate
- * one streams its stores past the cache (LQ_NT_MIN_BYTES).
+ * one streams its stores past the cache (LQ_NT_MIN_BYTES), and so, where
+ * the shim streams whole lines, do the outputs of the other ops with
+ * packed per-element records (k_to_mat3, k_streamed).
  *
  * Results are bit-identical to the scalar core (rotating by one q: to
  * its lq_mat3?_mul_vec3(lq_quat?_to_mat3(q), v), batch.h), except those of the
@@ -72,8 +74,11 @@
 #define KGROUP 8
 
 /* VW vectors (3 numbers each, s apart) from AoS p: the shuffle transpose
- * when packed, else three gathers. */
-static inline void LOCAL(k_ld3)(const R *p, size_t s, V *x, V *y, V *z)
+ * when packed, else three gathers. Always inlined, as k_st3: GCC's
+ * growth limit for the whole ISA file left them out of line in the
+ * AVX-512 table once it held more kernels, a call per block in the
+ * transform loops (double: 0.67 -> 1.0 ns per point). */
+LQ_ALWAYS_INLINE void LOCAL(k_ld3)(const R *p, size_t s, V *x, V *y, V *z)
 {
     if (s == 3) {
         VOP(ld3)(p, x, y, z);
@@ -84,7 +89,7 @@ static inline void LOCAL(k_ld3)(const R *p, size_t s, V *x, V *y, V *z)
     }
 }
 
-static inline void LOCAL(k_st3)(R *p, size_t s, V x, V y, V z)
+LQ_ALWAYS_INLINE void LOCAL(k_st3)(R *p, size_t s, V x, V y, V z)
 {
     if (s == 3) {
         VOP(st3)(p, x, y, z);
@@ -251,15 +256,19 @@ static inline V LOCAL(k_norm2)(V w, V x, V y, V z, M *in_range)
  * (VM9: AVX-512's two-source permutes, NEON's ld3/st3). Under SSE2 and
  * AVX2 the 4-number route measured 2–36 % faster (most for float
  * to_mat3); one lane wide both are the same nine stores and loads. */
-static inline void LOCAL(k_st9)(R *p, V e[3][3])
+static inline void LOCAL(k_st9)(R *p, V e[3][3], int nt)
 {
     R col[3][3 * VW];
     int c, b;
     for (c = 0; c < 3; ++c)
         VOP(st3)(col[c], e[0][c], e[1][c], e[2][c]);
-    for (b = 0; b < 3; ++b)
-        VOP(st3)(p + 3 * VW * b, VOP(loadu)(col[0] + VW * b), VOP(loadu)(col[1] + VW * b),
-                 VOP(loadu)(col[2] + VW * b));
+    for (b = 0; b < 3; ++b) {
+        const V x = VOP(loadu)(col[0] + VW * b), y = VOP(loadu)(col[1] + VW * b), z = VOP(loadu)(col[2] + VW * b);
+        if (nt)
+            VOP(st3_nt)(p + 3 * VW * b, x, y, z);
+        else
+            VOP(st3)(p + 3 * VW * b, x, y, z);
+    }
 }
 
 /* a[3 row + col] = m[row][col] of the VW matrices at p. */
@@ -353,23 +362,29 @@ static inline LOCAL(k_m3) LOCAL(k_m3_of)(Q q)
     return r;
 }
 
+/* The first of the packed records at o (cnt numbers each) that starts on
+ * a VNT_ALIGN boundary, where streaming stores can begin; VNT_ALIGN /
+ * sizeof(R) when none of the first that many does (o not aligned to a
+ * number, or records of a multiple of VNT_ALIGN bytes at a misaligned o). */
+static inline size_t LOCAL(k_nt_first)(const R *o, size_t cnt)
+{
+    size_t i = 0;
+    while (i < VNT_ALIGN / sizeof(R) && (uintptr_t)(o + cnt * i) % VNT_ALIGN != 0)
+        ++i;
+    return i;
+}
+
 static void LOCAL(k_rotate)(Q q, const R *v, size_t vs, R *o, size_t os, size_t n)
 {
     size_t i = 0;
     const LOCAL(k_m3) m = LOCAL(k_m3_of)(q);
-    int stream = vs == 3 && os == 3 && o != v && n >= LQ_NT_MIN_BYTES / (3 * sizeof(R));
-    if (stream) {
-        /* Streaming stores need an aligned block start; packed records
-         * reach every multiple of the number size within VNT_ALIGN / size
-         * elements. */
+    const size_t first = LOCAL(k_nt_first)(o, 3);
+    if (vs == 3 && os == 3 && o != v && n >= LQ_NT_MIN_BYTES / (3 * sizeof(R)) && first < VNT_ALIGN / sizeof(R)) {
+        /* Streaming stores need an aligned block start: the records
+         * before it through the core. */
         const M3 mat = QF(to_mat3)(q);
-        while (i < VNT_ALIGN / sizeof(R) && (uintptr_t)(o + 3 * i) % VNT_ALIGN != 0) {
+        for (; i < first; ++i)
             LOCAL(st_v3)(o + 3 * i, M3F(mul_vec3)(mat, LOCAL(ld_v3)(v + 3 * i)));
-            ++i;
-        }
-        stream = (uintptr_t)(o + 3 * i) % VNT_ALIGN == 0;
-    }
-    if (stream) {
         for (; i + VW <= n; i += VW) {
             V x, y, z, rx, ry, rz;
             VOP(ld3)(v + 3 * i, &x, &y, &z);
@@ -435,7 +450,117 @@ static void LOCAL(k_rotate_soa)(Q q, CS3 v, S3 o, size_t n)
     }
 }
 
-static void LOCAL(k_rotate_each)(const R *q, size_t qs, const R *v, size_t vs, R *o, size_t os, size_t n)
+/* ---- streamed output of large packed arrays --------------------------
+ * A call writing at least LQ_NT_MIN_BYTES of packed records (cnt numbers
+ * each) to an array that is none of its inputs streams its stores past
+ * the cache: the kernel fills a stack chunk of KCHUNK records, which stays
+ * in L1, and the chunk is copied out by streaming stores, so no output
+ * line is read before it is written. The same kernel computes every
+ * record, so results are unchanged. Only where the shim has full-line
+ * streaming stores (VSTREAM: AVX-512). At n = 1e7 on a Zen 5, float, ns
+ * per element: normalize 0.89 -> 0.60, to_mat4 4.6 -> 2.1 (its plain
+ * stores write each line in four 16-byte pieces, one per row). AVX2's
+ * 32-byte streaming stores made mul and to_mat4 faster but nlerp,
+ * rotate_each and normalize slower (bench/README), SSE2's 16-byte ones
+ * normalize slower (1.34 against 1.17). Small chunks keep the streaming
+ * stores interleaved with the kernel's work: one chunk per group of
+ * blocks (KGROUP) took 0.66. to_mat3 streams from its registers instead
+ * (k_to_mat3). */
+
+/* Records [i, i + n) of the call `call` into out (packed). */
+typedef void (*LOCAL(k_range_fn))(const void *call, size_t i, R *out, size_t n);
+
+/* Whether a call writing n records of cnt numbers, os apart, to an array
+ * that is none of its inputs streams its output. */
+static inline int LOCAL(k_streams)(size_t os, size_t cnt, size_t n)
+{
+#ifdef VSTREAM
+    return os == cnt && cnt <= 16 && n >= LQ_NT_MIN_BYTES / (cnt * sizeof(R));
+#else
+    (void)os, (void)cnt, (void)n;
+    return 0;
+#endif
+}
+
+#ifdef VSTREAM
+/* Records per streamed chunk. */
+#  define KCHUNK (4 * VW)
+
+/* count numbers from src to dst: plain stores up to dst's first aligned
+ * vector (VNT_ALIGN) and after its last, streaming stores between. */
+static inline void LOCAL(k_stream_out)(R *dst, const R *src, size_t count)
+{
+    size_t j = 0;
+    while (j < count && (uintptr_t)(dst + j) % VNT_ALIGN != 0) {
+        dst[j] = src[j];
+        ++j;
+    }
+    for (; j + VW <= count; j += VW)
+        VOP(stream)(dst + j, VOP(loadu)(src + j));
+    for (; j < count; ++j)
+        dst[j] = src[j];
+}
+#endif
+
+/* The n records of `call` (cnt numbers each) to o, streamed where
+ * k_streams said so. */
+static void LOCAL(k_streamed)(LOCAL(k_range_fn) f, const void *call, R *o, size_t cnt, size_t n)
+{
+#ifdef VSTREAM
+    R chunk[16 * KCHUNK];
+    /* The chunks start at the first record that begins a line, where one
+     * does within the first line (the records before it stored as usual):
+     * else every line two chunks share takes plain stores after
+     * streaming ones. */
+    size_t i = LOCAL(k_nt_first)(o, cnt);
+    if (i == VNT_ALIGN / sizeof(R))
+        i = 0;
+    f(call, 0, o, i);
+    for (; i + KCHUNK <= n; i += KCHUNK) {
+        f(call, i, chunk, KCHUNK);
+        LOCAL(k_stream_out)(o + cnt * i, chunk, cnt * KCHUNK);
+    }
+    f(call, i, o + cnt * i, n - i);
+    VOP(fence)();
+#else
+    f(call, 0, o, n);
+    (void)cnt;
+#endif
+}
+
+/* The calls of one-input kernels (quaternion in, cnt numbers out) and of
+ * two- or three-input ones (a, b and t per element). */
+typedef void (*LOCAL(k_unary_fn))(const R *q, size_t qs, R *o, size_t os, size_t n);
+typedef struct {
+    LOCAL(k_unary_fn) f;
+    const R *q;
+    size_t qs, cnt;
+} LOCAL(k_unary_call);
+typedef struct {
+    const R *a, *b, *t;
+    size_t as, bs;
+} LOCAL(k_pair_call);
+
+static void LOCAL(k_unary_range)(const void *call, size_t i, R *out, size_t n)
+{
+    const LOCAL(k_unary_call) *c = (const LOCAL(k_unary_call) *)call;
+    c->f(c->q + i * c->qs, c->qs, out, c->cnt, n);
+}
+
+/* f over the n quaternions at q (qs apart) into o (os apart, cnt numbers
+ * each), streamed when large (k_streams). */
+static void LOCAL(k_unary_streamed)(LOCAL(k_unary_fn) f, const R *q, size_t qs, R *o, size_t os, size_t cnt,
+                                     size_t n)
+{
+    if ((const R *)o != q && LOCAL(k_streams)(os, cnt, n)) {
+        const LOCAL(k_unary_call) c = {f, q, qs, cnt};
+        LOCAL(k_streamed)(LOCAL(k_unary_range), &c, o, cnt, n);
+    } else {
+        f(q, qs, o, os, n);
+    }
+}
+
+static void LOCAL(k_rotate_each_all)(const R *q, size_t qs, const R *v, size_t vs, R *o, size_t os, size_t n)
 {
     size_t i = 0;
 #ifdef VREC3
@@ -458,13 +583,29 @@ static void LOCAL(k_rotate_each)(const R *q, size_t qs, const R *v, size_t vs, R
         LOCAL(k_st3)(o + i * os, os, rx, ry, rz);
     }
     if (i < n && n >= VW && o != v && o != q) {
-        LOCAL(k_rotate_each)(q + (n - VW) * qs, qs, v + (n - VW) * vs, vs, o + (n - VW) * os, os, VW);
+        LOCAL(k_rotate_each_all)(q + (n - VW) * qs, qs, v + (n - VW) * vs, vs, o + (n - VW) * os, os, VW);
     } else if (i < n) {
         R qb[4 * VW], vb[3 * VW], ob[3 * VW];
         LOCAL(k_tail_in)(qb, q + i * qs, qs, 4, n - i);
         LOCAL(k_tail_in)(vb, v + i * vs, vs, 3, n - i);
-        LOCAL(k_rotate_each)(qb, 4, vb, 3, ob, 3, VW);
+        LOCAL(k_rotate_each_all)(qb, 4, vb, 3, ob, 3, VW);
         LOCAL(k_tail_out)(o + i * os, os, 3, ob, n - i);
+    }
+}
+
+static void LOCAL(k_rotate_each_range)(const void *call, size_t i, R *out, size_t n)
+{
+    const LOCAL(k_pair_call) *c = (const LOCAL(k_pair_call) *)call;
+    LOCAL(k_rotate_each_all)(c->a + i * c->as, c->as, c->b + i * c->bs, c->bs, out, 3, n);
+}
+
+static void LOCAL(k_rotate_each)(const R *q, size_t qs, const R *v, size_t vs, R *o, size_t os, size_t n)
+{
+    if ((const R *)o != q && (const R *)o != v && LOCAL(k_streams)(os, 3, n)) {
+        const LOCAL(k_pair_call) c = {q, v, NULL, qs, vs};
+        LOCAL(k_streamed)(LOCAL(k_rotate_each_range), &c, o, 3, n);
+    } else {
+        LOCAL(k_rotate_each_all)(q, qs, v, vs, o, os, n);
     }
 }
 
@@ -544,7 +685,7 @@ static inline void LOCAL(k_qmul)(V aw, V ax, V ay, V az, V bw, V bx, V by, V bz,
     *rz = KADD(KSUB_(KADD(KMUL(aw, bz), KMUL(ax, by)), KMUL(ay, bx)), KMUL(az, bw));
 }
 
-static void LOCAL(k_mul)(const R *a, size_t as, const R *b, size_t bs, R *o, size_t os, size_t n)
+static void LOCAL(k_mul_all)(const R *a, size_t as, const R *b, size_t bs, R *o, size_t os, size_t n)
 {
     size_t i = 0;
     const int rec = as == 4 && bs == 4 && os == 4;
@@ -573,13 +714,29 @@ static void LOCAL(k_mul)(const R *a, size_t as, const R *b, size_t bs, R *o, siz
         LOCAL(k_st4o)(rec, o + i * os, os, rw, rx, ry, rz);
     }
     if (i < n && n >= VW && o != a && o != b) {
-        LOCAL(k_mul)(a + (n - VW) * as, as, b + (n - VW) * bs, bs, o + (n - VW) * os, os, VW);
+        LOCAL(k_mul_all)(a + (n - VW) * as, as, b + (n - VW) * bs, bs, o + (n - VW) * os, os, VW);
     } else if (i < n) {
         R ab[4 * VW], bb[4 * VW], ob[4 * VW];
         LOCAL(k_tail_in)(ab, a + i * as, as, 4, n - i);
         LOCAL(k_tail_in)(bb, b + i * bs, bs, 4, n - i);
-        LOCAL(k_mul)(ab, 4, bb, 4, ob, 4, VW);
+        LOCAL(k_mul_all)(ab, 4, bb, 4, ob, 4, VW);
         LOCAL(k_tail_out)(o + i * os, os, 4, ob, n - i);
+    }
+}
+
+static void LOCAL(k_mul_range)(const void *call, size_t i, R *out, size_t n)
+{
+    const LOCAL(k_pair_call) *c = (const LOCAL(k_pair_call) *)call;
+    LOCAL(k_mul_all)(c->a + i * c->as, c->as, c->b + i * c->bs, c->bs, out, 4, n);
+}
+
+static void LOCAL(k_mul)(const R *a, size_t as, const R *b, size_t bs, R *o, size_t os, size_t n)
+{
+    if ((const R *)o != a && (const R *)o != b && LOCAL(k_streams)(os, 4, n)) {
+        const LOCAL(k_pair_call) c = {a, b, NULL, as, bs};
+        LOCAL(k_streamed)(LOCAL(k_mul_range), &c, o, 4, n);
+    } else {
+        LOCAL(k_mul_all)(a, as, b, bs, o, os, n);
     }
 }
 
@@ -610,7 +767,7 @@ static void LOCAL(k_mul_soa)(CS4 a, CS4 b, S4 o, size_t n)
 
 /* ---- conjugate, inverse, normalize ------------------------------------ */
 
-static void LOCAL(k_conj)(const R *q, size_t qs, R *o, size_t os, size_t n)
+static void LOCAL(k_conj_all)(const R *q, size_t qs, R *o, size_t os, size_t n)
 {
     size_t i = 0;
     const int rec = qs == 4 && os == 4;
@@ -622,16 +779,21 @@ static void LOCAL(k_conj)(const R *q, size_t qs, R *o, size_t os, size_t n)
         LOCAL(k_st4o)(rec, d, os, w, VOP(neg)(x), VOP(neg)(y), VOP(neg)(z));
     }
     if (i < n && n >= VW && o != q) {
-        LOCAL(k_conj)(q + (n - VW) * qs, qs, o + (n - VW) * os, os, VW);
+        LOCAL(k_conj_all)(q + (n - VW) * qs, qs, o + (n - VW) * os, os, VW);
     } else if (i < n) {
         R qb[4 * VW], ob[4 * VW];
         LOCAL(k_tail_in)(qb, q + i * qs, qs, 4, n - i);
-        LOCAL(k_conj)(qb, 4, ob, 4, VW);
+        LOCAL(k_conj_all)(qb, 4, ob, 4, VW);
         LOCAL(k_tail_out)(o + i * os, os, 4, ob, n - i);
     }
 }
 
-static void LOCAL(k_inverse)(const R *q, size_t qs, R *o, size_t os, size_t n)
+static void LOCAL(k_conj)(const R *q, size_t qs, R *o, size_t os, size_t n)
+{
+    LOCAL(k_unary_streamed)(LOCAL(k_conj_all), q, qs, o, os, 4, n);
+}
+
+static void LOCAL(k_inverse_all)(const R *q, size_t qs, R *o, size_t os, size_t n)
 {
     size_t i = 0;
     const int rec = qs == 4 && os == 4;
@@ -652,13 +814,18 @@ static void LOCAL(k_inverse)(const R *q, size_t qs, R *o, size_t os, size_t n)
                       VOP(div)(VOP(neg)(z), n2));
     }
     if (i < n && n >= VW && o != q) {
-        LOCAL(k_inverse)(q + (n - VW) * qs, qs, o + (n - VW) * os, os, VW);
+        LOCAL(k_inverse_all)(q + (n - VW) * qs, qs, o + (n - VW) * os, os, VW);
     } else if (i < n) {
         R qb[4 * VW], ob[4 * VW];
         LOCAL(k_tail_in)(qb, q + i * qs, qs, 4, n - i);
-        LOCAL(k_inverse)(qb, 4, ob, 4, VW);
+        LOCAL(k_inverse_all)(qb, 4, ob, 4, VW);
         LOCAL(k_tail_out)(o + i * os, os, 4, ob, n - i);
     }
+}
+
+static void LOCAL(k_inverse)(const R *q, size_t qs, R *o, size_t os, size_t n)
+{
+    LOCAL(k_unary_streamed)(LOCAL(k_inverse_all), q, qs, o, os, 4, n);
 }
 
 /* Lane-wise q / sqrt(|q|²) into d; returns 0 (nothing written) when a
@@ -673,7 +840,7 @@ static inline int LOCAL(k_normalize_block)(int rec, V w, V x, V y, V z, R *d, si
     return 1;
 }
 
-static void LOCAL(k_normalize)(const R *q, size_t qs, R *o, size_t os, size_t n)
+static void LOCAL(k_normalize_all)(const R *q, size_t qs, R *o, size_t os, size_t n)
 {
     size_t i = 0;
     const int rec = qs == 4 && os == 4;
@@ -687,18 +854,23 @@ static void LOCAL(k_normalize)(const R *q, size_t qs, R *o, size_t os, size_t n)
         }
     }
     if (i < n && n >= VW && o != q) {
-        LOCAL(k_normalize)(q + (n - VW) * qs, qs, o + (n - VW) * os, os, VW);
+        LOCAL(k_normalize_all)(q + (n - VW) * qs, qs, o + (n - VW) * os, os, VW);
     } else if (i < n) {
         R qb[4 * VW], ob[4 * VW];
         LOCAL(k_tail_in)(qb, q + i * qs, qs, 4, n - i);
-        LOCAL(k_normalize)(qb, 4, ob, 4, VW);
+        LOCAL(k_normalize_all)(qb, 4, ob, 4, VW);
         LOCAL(k_tail_out)(o + i * os, os, 4, ob, n - i);
     }
 }
 
+static void LOCAL(k_normalize)(const R *q, size_t qs, R *o, size_t os, size_t n)
+{
+    LOCAL(k_unary_streamed)(LOCAL(k_normalize_all), q, qs, o, os, 4, n);
+}
+
 /* ---- nlerp: normalize((1 − t) a + t b'), b' = ±b (lq_quat?_nlerp) ------ */
 
-static void LOCAL(k_nlerp)(const R *a, size_t as, const R *b, size_t bs, const R *t, R *o, size_t os, size_t n)
+static void LOCAL(k_nlerp_all)(const R *a, size_t as, const R *b, size_t bs, const R *t, R *o, size_t os, size_t n)
 {
     size_t i = 0;
     const V zero = VOP(set1)(RC(0.0)), one = VOP(set1)(RC(1.0));
@@ -725,14 +897,30 @@ static void LOCAL(k_nlerp)(const R *a, size_t as, const R *b, size_t bs, const R
         }
     }
     if (i < n && n >= VW && o != a && o != b) {
-        LOCAL(k_nlerp)(a + (n - VW) * as, as, b + (n - VW) * bs, bs, t + (n - VW), o + (n - VW) * os, os, VW);
+        LOCAL(k_nlerp_all)(a + (n - VW) * as, as, b + (n - VW) * bs, bs, t + (n - VW), o + (n - VW) * os, os, VW);
     } else if (i < n) {
         R ab[4 * VW], bb[4 * VW], tb[VW], ob[4 * VW];
         LOCAL(k_tail_in)(ab, a + i * as, as, 4, n - i);
         LOCAL(k_tail_in)(bb, b + i * bs, bs, 4, n - i);
         LOCAL(k_tail_in)(tb, t + i, 1, 1, n - i);
-        LOCAL(k_nlerp)(ab, 4, bb, 4, tb, ob, 4, VW);
+        LOCAL(k_nlerp_all)(ab, 4, bb, 4, tb, ob, 4, VW);
         LOCAL(k_tail_out)(o + i * os, os, 4, ob, n - i);
+    }
+}
+
+static void LOCAL(k_nlerp_range)(const void *call, size_t i, R *out, size_t n)
+{
+    const LOCAL(k_pair_call) *c = (const LOCAL(k_pair_call) *)call;
+    LOCAL(k_nlerp_all)(c->a + i * c->as, c->as, c->b + i * c->bs, c->bs, c->t + i, out, 4, n);
+}
+
+static void LOCAL(k_nlerp)(const R *a, size_t as, const R *b, size_t bs, const R *t, R *o, size_t os, size_t n)
+{
+    if ((const R *)o != a && (const R *)o != b && LOCAL(k_streams)(os, 4, n)) {
+        const LOCAL(k_pair_call) c = {a, b, t, as, bs};
+        LOCAL(k_streamed)(LOCAL(k_nlerp_range), &c, o, 4, n);
+    } else {
+        LOCAL(k_nlerp_all)(a, as, b, bs, t, o, os, n);
     }
 }
 
@@ -765,29 +953,42 @@ static inline void LOCAL(k_to_mat_core)(const R *q, size_t qs, R *o, size_t os, 
         KS(to_mat4)(q, qs, o, os, VW);
 }
 
+#ifdef VM9
+/* The whole blocks of n packed 3×3 outputs through k_st9 (its streaming
+ * stores where nt), one block at a time: in groups AVX-512 took longer
+ * (double: 1.65 -> 2.3 ns). Returns the number of matrices written. */
+static size_t LOCAL(k_to_mat3_st9)(const R *q, size_t qs, R *o, size_t n, int nt)
+{
+    size_t i = 0;
+    for (; i + VW <= n; i += VW) {
+        V w, x, y, z, e[3][3];
+        M ok;
+        VOP(ld4)(q + i * qs, qs, &w, &x, &y, &z);
+        LOCAL(k_quat_m3)(w, x, y, z, e, &ok);
+        if (VOP(bits)(ok) != KFULL)
+            LOCAL(k_to_mat_core)(q + i * qs, qs, o + 9 * i, 9, 3);
+        else
+            LOCAL(k_st9)(o + 9 * i, e, nt);
+    }
+    return i;
+}
+#endif
+
 /* dim 3: 9 entries per matrix; dim 4: [R 0; 0ᵀ 1], 16 entries. In groups
  * (KGROUP): the scales 2/|q|² of the group's blocks, then their matrices
  * (n = 1000, ns per matrix, float / double to_mat3: scalar 4.71 -> 3.93 /
  * 4.76 -> 3.88, SSE2 2.06 -> 1.71 / 3.41 -> 2.63, AVX2 1.37 -> 1.06 /
- * 2.35 -> 1.79). */
-static void LOCAL(k_to_mat_gen)(const R *q, size_t qs, R *o, size_t os, size_t n, int dim)
+ * 2.35 -> 1.79). Always inlined, its tail block run by `tail` (the
+ * caller, as for k_transform_gen), so that dim is a constant in each
+ * caller: GCC stopped specialising it itself in the AVX-512 table once
+ * that held more code (to_mat4 float, n = 1000: 1.26 -> 1.52 ns). */
+LQ_ALWAYS_INLINE void LOCAL(k_to_mat_gen)(const R *q, size_t qs, R *o, size_t os, size_t n, int dim,
+                                           LOCAL(k_unary_fn) tail)
 {
     size_t i = 0;
 #ifdef VM9
-    if (dim == 3 && os == 9) {
-        /* Packed 3×3 records through k_st9 stay one block at a time: in
-         * groups AVX-512 took longer (double: 1.65 -> 2.3 ns). */
-        for (; i + VW <= n; i += VW) {
-            V w, x, y, z, e[3][3];
-            M ok;
-            VOP(ld4)(q + i * qs, qs, &w, &x, &y, &z);
-            LOCAL(k_quat_m3)(w, x, y, z, e, &ok);
-            if (VOP(bits)(ok) != KFULL)
-                LOCAL(k_to_mat_core)(q + i * qs, qs, o + i * os, os, dim);
-            else
-                LOCAL(k_st9)(o + i * os, e);
-        }
-    }
+    if (dim == 3 && os == 9)
+        i = LOCAL(k_to_mat3_st9)(q, qs, o, n, 0);
 #endif
     while (i + VW <= n) {
         const size_t nb = (n - i) / VW < KGROUP ? (n - i) / VW : KGROUP;
@@ -811,24 +1012,51 @@ static void LOCAL(k_to_mat_gen)(const R *q, size_t qs, R *o, size_t os, size_t n
         }
     }
     if (i < n && n >= VW && o != q) {
-        LOCAL(k_to_mat_gen)(q + (n - VW) * qs, qs, o + (n - VW) * os, os, VW, dim);
+        tail(q + (n - VW) * qs, qs, o + (n - VW) * os, os, VW);
     } else if (i < n) {
         const size_t cnt = dim == 3 ? 9 : 16;
         R qb[4 * VW], ob[16 * VW];
         LOCAL(k_tail_in)(qb, q + i * qs, qs, 4, n - i);
-        LOCAL(k_to_mat_gen)(qb, 4, ob, cnt, VW, dim);
+        tail(qb, 4, ob, cnt, VW);
         LOCAL(k_tail_out)(o + i * os, os, cnt, ob, n - i);
     }
 }
 
+static void LOCAL(k_to_mat3_all)(const R *q, size_t qs, R *o, size_t os, size_t n)
+{
+    LOCAL(k_to_mat_gen)(q, qs, o, os, n, 3, LOCAL(k_to_mat3_all));
+}
+
+static void LOCAL(k_to_mat4_all)(const R *q, size_t qs, R *o, size_t os, size_t n)
+{
+    LOCAL(k_to_mat_gen)(q, qs, o, os, n, 4, LOCAL(k_to_mat4_all));
+}
+
+/* Large packed 3×3 outputs stream from the registers: where k_st9 stores
+ * whole lines (VM9), its last transposes write them by streaming stores
+ * (VSTREAM), interleaved with the work of the next blocks. Float, n = 1e7,
+ * AVX-512 on a Zen 5: 1.47 -> 1.24 ns per matrix; through a chunk
+ * (k_unary_streamed) 1.63, and with AVX2 and SSE2 (no VM9) k_st9's
+ * 16- and 32-byte streaming stores took longer than their plain 4-number
+ * records (2.1 and 3.7 against 1.4 and 1.8). */
 static void LOCAL(k_to_mat3)(const R *q, size_t qs, R *o, size_t os, size_t n)
 {
-    LOCAL(k_to_mat_gen)(q, qs, o, os, n, 3);
+#if defined(VSTREAM) && defined(VM9)
+    const size_t first = LOCAL(k_nt_first)(o, 9);
+    if ((const R *)o != q && LOCAL(k_streams)(os, 9, n) && first < VNT_ALIGN / sizeof(R)) {
+        LOCAL(k_to_mat3_all)(q, qs, o, os, first);
+        const size_t done = first + LOCAL(k_to_mat3_st9)(q + first * qs, qs, o + 9 * first, n - first, 1);
+        VOP(fence)();
+        LOCAL(k_to_mat3_all)(q + done * qs, qs, o + 9 * done, os, n - done);
+        return;
+    }
+#endif
+    LOCAL(k_to_mat3_all)(q, qs, o, os, n);
 }
 
 static void LOCAL(k_to_mat4)(const R *q, size_t qs, R *o, size_t os, size_t n)
 {
-    LOCAL(k_to_mat_gen)(q, qs, o, os, n, 4);
+    LOCAL(k_unary_streamed)(LOCAL(k_to_mat4_all), q, qs, o, os, 16, n);
 }
 
 /* ---- 4×4 transforms of points and directions (lq_mat4?_transform_*) ---- */

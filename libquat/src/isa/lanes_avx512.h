@@ -429,5 +429,9 @@ static inline void lqd_qmul_rec(const double *a, const double *b, double *o)
 #define LQD_NT_ALIGN 64
 static inline void lqf_fence(void) { _mm_sfence(); }
 static inline void lqd_fence(void) { _mm_sfence(); }
+#define LQF_STREAM 1
+#define LQD_STREAM 1
+static inline void lqf_stream(float *p, lqf_v v) { _mm512_stream_ps(p, v); }
+static inline void lqd_stream(double *p, lqd_v v) { _mm512_stream_pd(p, v); }
 
 #endif /* LIBQUAT_LANES_AVX512_H */

@@ -14,6 +14,7 @@
 #undef VREC3
 #undef VM9
 #undef VNEGIF
+#undef VSTREAM
 
 #if R_IS_FLOAT
 #  define V lqf_v
@@ -36,6 +37,9 @@
 #  ifdef LQF_NEGIF
 #    define VNEGIF 1
 #  endif
+#  ifdef LQF_STREAM
+#    define VSTREAM 1
+#  endif
 #else
 #  define V lqd_v
 #  define M lqd_m
@@ -53,5 +57,8 @@
 #  endif
 #  ifdef LQD_NEGIF
 #    define VNEGIF 1
+#  endif
+#  ifdef LQD_STREAM
+#    define VSTREAM 1
 #  endif
 #endif

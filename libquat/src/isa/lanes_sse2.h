@@ -25,6 +25,10 @@
  *   ld4 st4              W records of 4 numbers, s >= 4 apart, to and from
  *                        four lane vectors (a transpose)
  *   fence                orders earlier streaming stores before later stores
+ *   stream(p, v)         storeu by a non-temporal (streaming) store, p aligned
+ *                        to the vector's size: only in shims that define
+ *                        LQ?_STREAM (AVX-512: whole cache lines; kernels.inc,
+ *                        k_unary_streamed)
  */
 #ifndef LIBQUAT_LANES_SSE2_H
 #define LIBQUAT_LANES_SSE2_H
