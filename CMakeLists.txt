@@ -15,6 +15,9 @@ option(LIBQUAT_BUILD_STATIC "Build libquat.a" ON)
 option(LIBQUAT_BUILD_TESTS "Build the test suite (needs GoogleTest and a C++ compiler)" ON)
 option(LIBQUAT_BUILD_EXAMPLES "Build libquat/examples" ON)
 option(LIBQUAT_WERROR "Treat compiler warnings as errors" OFF)
+# The library at -O3 whatever the build type's level (except Debug and
+# MinSizeRel): its kernels are written for it (libquat/CMakeLists.txt).
+option(LIBQUAT_OPTIMIZE "Compile libquat at -O3 in every build type but Debug and MinSizeRel" ON)
 option(LIBQUAT_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 # The applications (C++17): app/common (OpenMesh), quat-verify (Embree,
 # TBB, libpng) and quat-viewer (Qt 5, VTK 9). LIBQUAT_BUILD_APPS=OFF is the

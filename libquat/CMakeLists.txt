@@ -128,6 +128,15 @@ if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
     if(LIBQUAT_WERROR)
         target_compile_options(libquat_objects PRIVATE -Werror)
     endif()
+    # The kernels rely on -O3's complete unrolling of their short loops
+    # (over matrix rows, a group's blocks, Shepperd's candidates) to keep
+    # their operands in registers. Debian compiles at -O2, where GCC 12
+    # leaves those loops rolled over stack arrays: AVX-512 to_mat3 and
+    # mat3_to_quat, AVX2 transform_points took 2 to 2.8 times as long
+    # (bench/README). The library's own -O3 comes after the caller's flags.
+    if(LIBQUAT_OPTIMIZE)
+        target_compile_options(libquat_objects PRIVATE $<$<NOT:$<CONFIG:Debug,MinSizeRel>>:-O3>)
+    endif()
 endif()
 
 set(_lq_targets)
