@@ -58,11 +58,11 @@
  * multiply whole quaternions in their registers instead. Rotating a large
  * packed array (8 MiB of output or more) into a separate one writes it
  * with streaming stores, past the cache; under AVX-512 so do rotate_each,
- * mul, nlerp, normalize, conj, inverse, to_mat3 and to_mat4 (the results
- * are the same; the stores are ordered by a fence before the call
- * returns). Under AVX2 and AVX-512 every call returns with the upper
- * halves of the vector registers cleared (vzeroupper), so the caller's
- * SSE code after it runs at full speed.
+ * mul, normalize, conj, inverse and to_mat4, and in float nlerp and
+ * to_mat3 (the results are the same; the stores are ordered by a fence
+ * before the call returns). Under AVX2 and AVX-512 every call returns
+ * with the upper halves of the vector registers cleared (vzeroupper), so
+ * the caller's SSE code after it runs at full speed.
  *
  * Thread safety: reentrant; the only shared state is the active kernel
  * table (dispatch.h), read once per call.

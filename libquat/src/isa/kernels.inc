@@ -914,9 +914,11 @@ static void LOCAL(k_nlerp_range)(const void *call, size_t i, R *out, size_t n)
     LOCAL(k_nlerp_all)(c->a + i * c->as, c->as, c->b + i * c->bs, c->bs, c->t + i, out, 4, n);
 }
 
+/* Float only: double nlerp at n = 1e7 took longer streamed (AVX-512, ns
+ * per element in three A/B rounds: 3.62-3.76 against 2.95-3.06). */
 static void LOCAL(k_nlerp)(const R *a, size_t as, const R *b, size_t bs, const R *t, R *o, size_t os, size_t n)
 {
-    if ((const R *)o != a && (const R *)o != b && LOCAL(k_streams)(os, 4, n)) {
+    if (R_IS_FLOAT && (const R *)o != a && (const R *)o != b && LOCAL(k_streams)(os, 4, n)) {
         const LOCAL(k_pair_call) c = {a, b, t, as, bs};
         LOCAL(k_streamed)(LOCAL(k_nlerp_range), &c, o, 4, n);
     } else {
@@ -1038,10 +1040,12 @@ static void LOCAL(k_to_mat4_all)(const R *q, size_t qs, R *o, size_t os, size_t 
  * AVX-512 on a Zen 5: 1.47 -> 1.24 ns per matrix; through a chunk
  * (k_unary_streamed) 1.63, and with AVX2 and SSE2 (no VM9) k_st9's
  * 16- and 32-byte streaming stores took longer than their plain 4-number
- * records (2.1 and 3.7 against 1.4 and 1.8). */
+ * records (2.1 and 3.7 against 1.4 and 1.8). Float only: double 3×3
+ * matrices took longer streamed (4.1-4.6 against 3.3-3.6 ns per matrix in
+ * three A/B rounds). */
 static void LOCAL(k_to_mat3)(const R *q, size_t qs, R *o, size_t os, size_t n)
 {
-#if defined(VSTREAM) && defined(VM9)
+#if defined(VSTREAM) && defined(VM9) && R_IS_FLOAT
     const size_t first = LOCAL(k_nt_first)(o, 9);
     if ((const R *)o != q && LOCAL(k_streams)(os, 9, n) && first < VNT_ALIGN / sizeof(R)) {
         LOCAL(k_to_mat3_all)(q, qs, o, os, first);
