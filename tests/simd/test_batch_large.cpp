@@ -5,12 +5,13 @@
 // normalize, conjugate, inverse, mul, nlerp and rotate_each (the same
 // sizes, misaligned starts, special lanes in the chunks); to_mat3's packed
 // stores (numbers written ahead of a matrix are overwritten later and
-// never past the last one); squad
-// track sampling with times in order (control points reused across a
-// segment); make_continuous on packed arrays; double angular_distance at
-// small angles. Bound: bit-identical to the scalar core, as in
-// test_batch_ops, except, under a SIMD ISA, squad (24ε per component) and
-// angular_distance (relative 4ε in double, one float ulp in float; batch.h).
+// never past the last one); squad track sampling with times in order
+// (control points reused across a segment); make_continuous on packed
+// arrays; double angular_distance at small angles; float normalize and
+// nlerp with subnormal quotients. Bound: bit-identical to the scalar core,
+// as in test_batch_ops, except, under a SIMD ISA, squad (24ε per
+// component) and angular_distance (relative 4ε in double, one float ulp
+// in float; batch.h).
 #include <functional>
 #include <type_traits>
 
@@ -367,6 +368,52 @@ TEST(BatchLarge, AngularDistanceSmallAnglesFloat)
         for (std::size_t i = 0; i < n; ++i)
             EXPECT_LE(std::fabs(out[i] - want[i]), std::numeric_limits<float>::epsilon() * want[i])
                 << "element " << i << ": " << out[i] << " vs " << want[i];
+    });
+}
+
+// Float normalize and nlerp whose quotients c / |q| are subnormal, half of
+// them exactly halfway between two subnormals: (n, c, -c', c'') with n =
+// L·2^e (L odd, n² exact), c = (2K + 1)·L·2^(e-150), so c / n =
+// (2K + 1)·2^-150, and c' = c·(1 + 2^-20) just off the midpoint. The
+// scalar ISA divides quaternions with a component below 2^-62 instead of
+// multiplying by 1/n in double, which rounds these midpoints the wrong
+// way (kernels.inc, k_tiny1); every ISA must give the core's correctly
+// rounded quotients. Also components at 2^-62 and just below it beside a
+// large n (quotients just above FLT_MIN: the product's side of the test).
+TEST(BatchLarge, SubnormalQuotientsFloat)
+{
+    std::vector<float> q, t;
+    for (int k = 0; k < 24; ++k)
+        for (int l = 1; l < 2048; l += 46)
+            for (int e = 30; e <= 50; e += 5) {  // n² at most 2^122: in range
+                const float n = std::ldexp(float(l), e);
+                const float c = std::ldexp(float((2 * k + 1) * l), e - 150);
+                q.insert(q.end(), {n, c, -c * (1.0f + 0x1p-20f), std::ldexp(float(l), e - 140)});
+                q.insert(q.end(), {0.75f * n, n, c, 0.0f});
+                t.insert(t.end(), {0.5f, 0.25f});
+            }
+    for (const float big : {0x1.6a09e6p+63f, 0x1.fffffep+63f, 0x1.3p+40f})
+        for (const float c : {0x1p-62f, 0x1.fffffep-63f, 0x1.000002p-62f}) {
+            q.insert(q.end(), {c, big, -c, 0.0f});
+            t.push_back(0.5f);
+        }
+    const std::size_t n = t.size();
+    std::vector<float> want_norm(4 * n), want_nlerp(4 * n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const lq_quatf a = lq::simd::ldq(q.data() + 4 * i);
+        lq::simd::stq(want_norm.data() + 4 * i, lq::simd::core_normalize(a));
+        lq::simd::stq(want_nlerp.data() + 4 * i, lq::simd::core_nlerp(a, a, t[i]));
+    }
+    lq::simd::for_each_isa([&](lq_isa) {
+        std::vector<float> out(4 * n);
+        ASSERT_EQ(lq_batchf_normalize(q.data(), 0, out.data(), 0, n), LQ_OK);
+        for (std::size_t k = 0; k < 4 * n; ++k)
+            ASSERT_TRUE(lq::simd::same_value(out[k], want_norm[k]))
+                << "normalize, number " << k << ": " << out[k] << ", scalar core gives " << want_norm[k];
+        ASSERT_EQ(lq_batchf_nlerp(q.data(), 0, q.data(), 0, t.data(), out.data(), 0, n), LQ_OK);
+        for (std::size_t k = 0; k < 4 * n; ++k)
+            ASSERT_TRUE(lq::simd::same_value(out[k], want_nlerp[k]))
+                << "nlerp, number " << k << ": " << out[k] << ", scalar core gives " << want_nlerp[k];
     });
 }
 

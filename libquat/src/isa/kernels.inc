@@ -828,14 +828,50 @@ static void LOCAL(k_inverse)(const R *q, size_t qs, R *o, size_t os, size_t n)
     LOCAL(k_unary_streamed)(LOCAL(k_inverse_all), q, qs, o, os, 4, n);
 }
 
+#if VW == 1 && R_IS_FLOAT
+/* One float quaternion's c / n (n = |q|, in range) by one division: c
+ * times 1/n in double, rounded to float, is the correctly rounded c / n
+ * that the core's division gives wherever that quotient is normal or
+ * zero. The double product lies within 2^-51.9 (relative) of c / n, and
+ * a normal quotient of two floats lies at least 2^-49 from the nearest
+ * float midpoint (it cannot be one: the midpoint's 25-bit significand
+ * times n's would need more than c's 24 bits). A subnormal quotient can
+ * be a midpoint (c = 0x1.26p-113, n = 0x1.88p+35: c / n is halfway
+ * between 2^-149 and 2^-148, and the product rounds to the wrong one).
+ * In range, n < 2^64, so every quotient is normal or zero when no
+ * component is non-zero and below 2^-62 in magnitude: k_tiny1 tests that
+ * on the bits (integer units, beside the floating-point work); such
+ * quaternions are divided. The scalar ISA's normalize took 4.04 ns per
+ * quaternion with four divisions, 2.97 this way (a float compare per
+ * component instead: 4.45). */
+static inline int LOCAL(k_tiny1)(V c)
+{
+    uint32_t u;
+    memcpy(&u, &c, sizeof u);
+    return (u & 0x7fffffffu) - 1u < 0x20800000u - 1u; /* 0 < |c| < 2^-62 */
+}
+#endif
+
 /* Lane-wise q / sqrt(|q|²) into d; returns 0 (nothing written) when a
- * lane needs the scalar core's scaled or degenerate branch. */
-static inline int LOCAL(k_normalize_block)(int rec, V w, V x, V y, V z, R *d, size_t os)
+ * lane needs the scalar core's scaled or degenerate branch. recip (a
+ * constant at each call): one float quaternion by the reciprocal in
+ * double (k_tiny1), which normalize takes; in nlerp, whose quaternion is
+ * computed in registers, the bit tests made it slower (5.62 -> 7.40 ns). */
+static inline int LOCAL(k_normalize_block)(int rec, V w, V x, V y, V z, R *d, size_t os, int recip)
 {
     M ok;
     V nrm = VOP(sqrt)(LOCAL(k_norm2)(w, x, y, z, &ok));
+    (void)recip;
     if (VOP(bits)(ok) != KFULL)
         return 0;
+#if VW == 1 && R_IS_FLOAT
+    if (recip && !(LOCAL(k_tiny1)(w) | LOCAL(k_tiny1)(x) | LOCAL(k_tiny1)(y) | LOCAL(k_tiny1)(z))) {
+        const double rn = 1.0 / (double)nrm;
+        LOCAL(k_st4o)(rec, d, os, (float)((double)w * rn), (float)((double)x * rn), (float)((double)y * rn),
+                      (float)((double)z * rn));
+        return 1;
+    }
+#endif
     LOCAL(k_st4o)(rec, d, os, VOP(div)(w, nrm), VOP(div)(x, nrm), VOP(div)(y, nrm), VOP(div)(z, nrm));
     return 1;
 }
@@ -847,7 +883,7 @@ static void LOCAL(k_normalize_all)(const R *q, size_t qs, R *o, size_t os, size_
     for (; i + VW <= n; i += VW) {
         V w, x, y, z;
         LOCAL(k_ld4o)(rec, q + i * qs, qs, &w, &x, &y, &z);
-        if (!LOCAL(k_normalize_block)(rec, w, x, y, z, o + i * os, os)) {
+        if (!LOCAL(k_normalize_block)(rec, w, x, y, z, o + i * os, os, 1)) {
             size_t j;
             for (j = i; j < i + VW; ++j)
                 LOCAL(st_q)(o + j * os, QF(normalize)(LOCAL(ld_q)(q + j * qs)));
@@ -890,7 +926,7 @@ static void LOCAL(k_nlerp_all)(const R *a, size_t as, const R *b, size_t bs, con
         if (VOP(bits)(endpoint) != 0 ||
             !LOCAL(k_normalize_block)(rec, KADD(KMUL(u, aw), KMUL(tf, bw)), KADD(KMUL(u, ax), KMUL(tf, bx)),
                                       KADD(KMUL(u, ay), KMUL(tf, by)), KADD(KMUL(u, az), KMUL(tf, bz)),
-                                      o + i * os, os)) {
+                                      o + i * os, os, 0)) {
             size_t j;
             for (j = i; j < i + VW; ++j)
                 LOCAL(st_q)(o + j * os, QF(nlerp)(LOCAL(ld_q)(a + j * as), LOCAL(ld_q)(b + j * bs), t[j]));
