@@ -378,8 +378,10 @@ static void LOCAL(k_rotate)(Q q, const R *v, size_t vs, R *o, size_t os, size_t 
 {
     size_t i = 0;
     const LOCAL(k_m3) m = LOCAL(k_m3_of)(q);
-    const size_t first = LOCAL(k_nt_first)(o, 3);
-    if (vs == 3 && os == 3 && o != v && n >= LQ_NT_MIN_BYTES / (3 * sizeof(R)) && first < VNT_ALIGN / sizeof(R)) {
+    size_t first = VNT_ALIGN / sizeof(R);
+    if (vs == 3 && os == 3 && o != v && n >= LQ_NT_MIN_BYTES / (3 * sizeof(R)))
+        first = LOCAL(k_nt_first)(o, 3);
+    if (first < VNT_ALIGN / sizeof(R)) {
         /* Streaming stores need an aligned block start: the records
          * before it through the core. */
         const M3 mat = QF(to_mat3)(q);
@@ -1082,13 +1084,15 @@ static void LOCAL(k_to_mat4_all)(const R *q, size_t qs, R *o, size_t os, size_t 
 static void LOCAL(k_to_mat3)(const R *q, size_t qs, R *o, size_t os, size_t n)
 {
 #if defined(VSTREAM) && defined(VM9) && R_IS_FLOAT
-    const size_t first = LOCAL(k_nt_first)(o, 9);
-    if ((const R *)o != q && LOCAL(k_streams)(os, 9, n) && first < VNT_ALIGN / sizeof(R)) {
-        LOCAL(k_to_mat3_all)(q, qs, o, os, first);
-        const size_t done = first + LOCAL(k_to_mat3_st9)(q + first * qs, qs, o + 9 * first, n - first, 1);
-        VOP(fence)();
-        LOCAL(k_to_mat3_all)(q + done * qs, qs, o + 9 * done, os, n - done);
-        return;
+    if ((const R *)o != q && LOCAL(k_streams)(os, 9, n)) {
+        const size_t first = LOCAL(k_nt_first)(o, 9);
+        if (first < VNT_ALIGN / sizeof(R)) {
+            LOCAL(k_to_mat3_all)(q, qs, o, os, first);
+            const size_t done = first + LOCAL(k_to_mat3_st9)(q + first * qs, qs, o + 9 * first, n - first, 1);
+            VOP(fence)();
+            LOCAL(k_to_mat3_all)(q + done * qs, qs, o + 9 * done, os, n - done);
+            return;
+        }
     }
 #endif
     LOCAL(k_to_mat3_all)(q, qs, o, os, n);
