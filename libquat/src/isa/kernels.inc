@@ -1243,12 +1243,88 @@ static inline int LOCAL(k_within4)(const R *p, const V a[9])
 }
 #endif
 
+/* Shepperd's step of the core (lq_mat3?_to_quat) on a block of matrices
+ * with entries in [−4, 4], before normalization: the four candidates,
+ * the pivot chosen as the core chooses it (a later candidate wins only
+ * when strictly greater), and the pivot's formula, lane by lane.
+ * a[3 row + col] = m[row][col]. */
+#if VW == 1
+/* One matrix: the pivot as an index, each component picked by it from
+ * the products, so that no branch depends on which diagonal is largest
+ * (a coin toss for random rotations; the selects were branches here).
+ * Float / double, ns per matrix, n = 1000: 14.0 -> 12.3 / 15.7 -> 14.2;
+ * n = 100 000: 16.9 -> 16.4 / 18.8 -> 18.0. */
+static inline void LOCAL(k_shepperd)(const V a[9], V *w, V *x, V *y, V *z)
+{
+    static const unsigned char pick[4][4] = {{0, 1, 2, 3}, {1, 0, 4, 5}, {2, 4, 0, 6}, {3, 5, 6, 0}};
+    R c[4], val[7], r, d;
+    unsigned k = 0;
+    c[0] = RC(1.0) + a[0] + a[4] + a[8];
+    c[1] = RC(1.0) + a[0] - a[4] - a[8];
+    c[2] = RC(1.0) - a[0] + a[4] - a[8];
+    c[3] = RC(1.0) - a[0] - a[4] + a[8];
+    k = c[k] < c[1] ? 1u : k;
+    k = c[k] < c[2] ? 2u : k;
+    k = c[k] < c[3] ? 3u : k;
+    r = VOP(sqrt)(c[k]);
+    d = RC(0.5) / r;
+    val[0] = RC(0.5) * r;
+    val[1] = (a[7] - a[5]) * d;
+    val[2] = (a[2] - a[6]) * d;
+    val[3] = (a[3] - a[1]) * d;
+    val[4] = (a[1] + a[3]) * d;
+    val[5] = (a[2] + a[6]) * d;
+    val[6] = (a[5] + a[7]) * d;
+    *w = val[pick[k][0]];
+    *x = val[pick[k][1]];
+    *y = val[pick[k][2]];
+    *z = val[pick[k][3]];
+}
+#else
+static inline void LOCAL(k_shepperd)(const V a[9], V *qw, V *qx, V *qy, V *qz)
+{
+    const V one = VOP(set1)(RC(1.0)), half = VOP(set1)(RC(0.5));
+    V ck = KADD(KADD(KADD(one, a[0]), a[4]), a[8]);
+    const V c1 = KSUB_(KSUB_(KADD(one, a[0]), a[4]), a[8]);
+    const V c2 = KSUB_(KADD(KSUB_(one, a[0]), a[4]), a[8]);
+    const V c3 = KADD(KSUB_(KSUB_(one, a[0]), a[4]), a[8]);
+    V r, d, hr, swx, swy, swz, sxy, sxz, syz, w, x, y, z;
+    M p1, p2, p3;
+    p1 = VOP(lt)(ck, c1);
+    ck = VOP(sel)(p1, c1, ck);
+    p2 = VOP(lt)(ck, c2);
+    ck = VOP(sel)(p2, c2, ck);
+    p3 = VOP(lt)(ck, c3);
+    ck = VOP(sel)(p3, c3, ck);
+    r = VOP(sqrt)(ck);
+    d = VOP(div)(half, r);
+    hr = KMUL(half, r);
+    swx = KMUL(KSUB_(a[7], a[5]), d);
+    swy = KMUL(KSUB_(a[2], a[6]), d);
+    swz = KMUL(KSUB_(a[3], a[1]), d);
+    sxy = KMUL(KADD(a[1], a[3]), d);
+    sxz = KMUL(KADD(a[2], a[6]), d);
+    syz = KMUL(KADD(a[5], a[7]), d);
+    /* Pivot 0, then overwritten where a later pivot won (last wins). */
+    w = VOP(sel)(p1, swx, hr);
+    x = VOP(sel)(p1, hr, swx);
+    y = VOP(sel)(p1, sxy, swy);
+    z = VOP(sel)(p1, sxz, swz);
+    w = VOP(sel)(p2, swy, w);
+    x = VOP(sel)(p2, sxy, x);
+    y = VOP(sel)(p2, hr, y);
+    z = VOP(sel)(p2, syz, z);
+    *qw = VOP(sel)(p3, swz, w);
+    *qx = VOP(sel)(p3, sxz, x);
+    *qy = VOP(sel)(p3, syz, y);
+    *qz = VOP(sel)(p3, hr, z);
+}
+#endif
+
 /* The scalar function's main path, for blocks whose squared entries sum
- * to at most 16 (so all lie in [−4, 4]: no rescaling): the four
- * candidates, the pivot chosen as the core chooses it (a later candidate
- * wins only when strictly greater), every lane's formula computed and
- * blended in the same order,
- * then normalize and the canonical sign, in the core's operations. Other
+ * to at most 16 (so all lie in [−4, 4]: no rescaling): Shepperd's step
+ * (k_shepperd), then normalize and the canonical sign, in the core's
+ * operations. Other
  * blocks go through the scalar core. In groups (KGROUP): the group's
  * unnormalised quaternions, then their normalization (n = 1000, ns per
  * matrix, float / double: scalar 17.6 -> 13.9 / 20.1 -> 15.6, SSE2
@@ -1257,7 +1333,6 @@ static inline int LOCAL(k_within4)(const R *p, const V a[9])
 static void LOCAL(k_mat3_to_quat)(const R *mp, size_t ms, R *o, size_t os, size_t n)
 {
     size_t i = 0;
-    const V one = VOP(set1)(RC(1.0)), half = VOP(set1)(RC(0.5));
     while (i + VW <= n) {
         const size_t nb = (n - i) / VW < KGROUP ? (n - i) / VW : KGROUP;
         V qw[KGROUP], qx[KGROUP], qy[KGROUP], qz[KGROUP];
@@ -1265,8 +1340,7 @@ static void LOCAL(k_mat3_to_quat)(const R *mp, size_t ms, R *o, size_t os, size_
         size_t b;
         for (b = 0; b < nb; ++b) {
             const R *p = mp + (i + b * VW) * ms;
-            V a[9], c1, c2, c3, ck, r, d, hr, swx, swy, swz, sxy, sxz, syz, w, x, y, z;
-            M p1, p2, p3;
+            V a[9];
 #ifdef VM9
             if (ms == 9) {
                 LOCAL(k_ld9)(p, a);
@@ -1280,39 +1354,7 @@ static void LOCAL(k_mat3_to_quat)(const R *mp, size_t ms, R *o, size_t os, size_
             main_path[b] = LOCAL(k_within4)(p, a);
             if (!main_path[b])
                 continue;
-            /* a[3 row + col] = m[row][col] */
-            ck = KADD(KADD(KADD(one, a[0]), a[4]), a[8]);
-            c1 = KSUB_(KSUB_(KADD(one, a[0]), a[4]), a[8]);
-            c2 = KSUB_(KADD(KSUB_(one, a[0]), a[4]), a[8]);
-            c3 = KADD(KSUB_(KSUB_(one, a[0]), a[4]), a[8]);
-            p1 = VOP(lt)(ck, c1);
-            ck = VOP(sel)(p1, c1, ck);
-            p2 = VOP(lt)(ck, c2);
-            ck = VOP(sel)(p2, c2, ck);
-            p3 = VOP(lt)(ck, c3);
-            ck = VOP(sel)(p3, c3, ck);
-            r = VOP(sqrt)(ck);
-            d = VOP(div)(half, r);
-            hr = KMUL(half, r);
-            swx = KMUL(KSUB_(a[7], a[5]), d);
-            swy = KMUL(KSUB_(a[2], a[6]), d);
-            swz = KMUL(KSUB_(a[3], a[1]), d);
-            sxy = KMUL(KADD(a[1], a[3]), d);
-            sxz = KMUL(KADD(a[2], a[6]), d);
-            syz = KMUL(KADD(a[5], a[7]), d);
-            /* Pivot 0, then overwritten where a later pivot won (last wins). */
-            w = VOP(sel)(p1, swx, hr);
-            x = VOP(sel)(p1, hr, swx);
-            y = VOP(sel)(p1, sxy, swy);
-            z = VOP(sel)(p1, sxz, swz);
-            w = VOP(sel)(p2, swy, w);
-            x = VOP(sel)(p2, sxy, x);
-            y = VOP(sel)(p2, hr, y);
-            z = VOP(sel)(p2, syz, z);
-            qw[b] = VOP(sel)(p3, swz, w);
-            qx[b] = VOP(sel)(p3, sxz, x);
-            qy[b] = VOP(sel)(p3, syz, y);
-            qz[b] = VOP(sel)(p3, hr, z);
+            LOCAL(k_shepperd)(a, &qw[b], &qx[b], &qy[b], &qz[b]);
         }
         for (b = 0; b < nb; ++b, i += VW) {
             const R *p = mp + i * ms;
