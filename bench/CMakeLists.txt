@@ -65,10 +65,15 @@ add_executable(lq_bench
     harness/main.cpp
     harness/benchmarks.cpp
     harness/check_peers.cpp
+    harness/divider.cpp
     harness/inputs.cpp)
 target_link_libraries(lq_bench PRIVATE lq_bench_peers lq_bench_peers_scalar lq_bench_peers_base libquat::libquat benchmark::benchmark)
 set_target_properties(lq_bench PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 target_compile_options(lq_bench PRIVATE ${_lq_bench_warn})
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    # sqrt as one instruction, as in libquat (its -fno-math-errno).
+    set_source_files_properties(harness/divider.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+endif()
 
 # What the table header states about the builds.
 if(CMAKE_BUILD_TYPE)

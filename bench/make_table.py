@@ -60,6 +60,19 @@ def compare_scalar(op, p, n, scalar, speers, misses):
     return "MISS (%.2f×)" % (scalar / speers[best])
 
 
+def divider_line(t):
+    """The divider's throughput rows (limit/<divide|sqrt>/<f|d>/<ops>) as
+    "divide f 0.67, sqrt f 1.21, ...", or "" when none were run."""
+    parts = []
+    for p in ("f", "d"):
+        for kind in ("divide", "sqrt"):
+            for k, v in t.items():
+                f = k.split("/")
+                if len(f) == 4 and f[:3] == ["limit", kind, p] and f[3].isdigit():
+                    parts.append("%s %s %s" % (kind, p, fmt_ns(v / int(f[3]))))
+    return ", ".join(parts)
+
+
 def load(path, field):
     try:
         with open(path) as f:
@@ -144,6 +157,7 @@ def main():
     if not t:
         sys.exit("make_table.py: no benchmark results in " + args.results)
 
+    divider = divider_line(t)
     t = {k: v for k, v in t.items() if k.split("/")[0] in ("lq", "peer", "memcpy") and k.rsplit("/", 1)[-1].isdigit()}
     if not t:
         sys.exit("make_table.py: no lq_bench results in " + args.results)
@@ -160,6 +174,8 @@ def main():
               % ctx.get("lq_peer_flags", "?"))
     out.write("  compilers: %s; ISAs measured: %s\n" % (ctx.get("lq_compilers", "?"), " ".join(isas)))
     out.write("  peer check: %s\n" % ctx.get("lq_peer_check", "?"))
+    if divider:
+        out.write("  divider (ns per scalar operation, independent operations): %s\n" % divider)
     out.write("  ratio = best peer / best libquat (> 1: libquat faster); mem = memcpy of the bytes the op\n"
               "  moves (in + out) / best libquat, i.e. the fraction of the memory-bandwidth limit reached;\n"
               "  sse2→avx2 = SSE2 time / AVX2 time; scalar≤peer: libquat's scalar ISA no slower than the\n"

@@ -15,6 +15,11 @@ namespace lqbench {
 //   lq/<op>/<f|d>/<isa>/<n>   peer/<peer>/<op>/<f|d>/<n>   memcpy/<op>/<f|d>/<n>
 template <typename T> void register_group(Op op, std::size_t n, bool with_peers);
 
+// Registers the divider's throughput (divider.cpp): ns per scalar
+// division and square root, float and double, as
+//   limit/<divide|sqrt>/<f|d>/<operations per pass>
+void register_divider();
+
 // Runs every operation of every peer on a small input and compares it
 // with libquat (orientations up to sign; Euler angles through libquat's
 // from_euler of the peer's convention). Returns "ok" or a list of the

@@ -119,6 +119,7 @@ int main(int argc, char **argv)
             lqbench::register_group<float>(op.op, n, with_peers);
             lqbench::register_group<double>(op.op, n, with_peers);
         }
+    lqbench::register_divider();
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();
     (void)lq_isa_force(initial);
