@@ -65,14 +65,30 @@ add_executable(lq_bench
     harness/main.cpp
     harness/benchmarks.cpp
     harness/check_peers.cpp
-    harness/divider.cpp
-    harness/inputs.cpp)
+    harness/inputs.cpp
+    limits/divider.cpp)
 target_link_libraries(lq_bench PRIVATE lq_bench_peers lq_bench_peers_scalar lq_bench_peers_base libquat::libquat benchmark::benchmark)
 set_target_properties(lq_bench PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 target_compile_options(lq_bench PRIVATE ${_lq_bench_warn})
+target_include_directories(lq_bench PRIVATE harness limits)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
     # sqrt as one instruction, as in libquat (its -fno-math-errno).
-    set_source_files_properties(harness/divider.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+    set_source_files_properties(limits/divider.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+endif()
+# Rotate's data movement alone at each x86 SIMD ISA (limits/moves_body.inc):
+# libquat's own lane shims, each file at its ISA's flags as in the library.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
+    add_library(lq_bench_moves STATIC limits/moves_sse2.c limits/moves_avx2.c limits/moves_avx512.c)
+    target_include_directories(lq_bench_moves PRIVATE ${PROJECT_SOURCE_DIR}/libquat/src/isa)
+    set_target_properties(lq_bench_moves PROPERTIES C_STANDARD 99)
+    target_compile_options(lq_bench_moves PRIVATE ${_lq_bench_warn} -O3)
+    set_source_files_properties(limits/moves_sse2.c PROPERTIES COMPILE_OPTIONS "-msse2")
+    set_source_files_properties(limits/moves_avx2.c PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+    set_source_files_properties(limits/moves_avx512.c PROPERTIES
+        COMPILE_OPTIONS "-mavx512f;-mavx512vl;-mavx512dq;-mavx512bw;-mfma")
+    target_sources(lq_bench PRIVATE limits/moves.cpp)
+    target_link_libraries(lq_bench PRIVATE lq_bench_moves)
+    target_compile_definitions(lq_bench PRIVATE LQ_BENCH_MOVES)
 endif()
 
 # What the table header states about the builds.

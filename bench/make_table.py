@@ -73,6 +73,18 @@ def divider_line(t):
     return ", ".join(parts)
 
 
+def moves_line(t):
+    """Rotate's data movement alone (limit/moves/rotate/f/<isa>/<n>) as
+    "sse2 0.347, avx2 0.199, ..." ns per vector, or "" when not run."""
+    parts = []
+    for isa in ISAS:
+        for k, v in t.items():
+            f = k.split("/")
+            if len(f) == 6 and f[:4] == ["limit", "moves", "rotate", "f"] and f[4] == isa and f[5].isdigit():
+                parts.append("%s %s" % (isa, fmt_ns(v / int(f[5]))))
+    return ", ".join(parts)
+
+
 def load(path, field):
     try:
         with open(path) as f:
@@ -158,6 +170,7 @@ def main():
         sys.exit("make_table.py: no benchmark results in " + args.results)
 
     divider = divider_line(t)
+    moves = moves_line(t)
     t = {k: v for k, v in t.items() if k.split("/")[0] in ("lq", "peer", "memcpy") and k.rsplit("/", 1)[-1].isdigit()}
     if not t:
         sys.exit("make_table.py: no lq_bench results in " + args.results)
@@ -247,6 +260,11 @@ def main():
     if avx2_lines:
         out.write("Targets with the AVX2 kernels alone (a CPU without AVX-512; ratio to the same peers): %s\n"
                   % "; ".join(avx2_lines))
+    if moves:
+        best_rotate = min(peer_times(t, PEERS, "rotate", "f", 1000).values(), default=None)
+        out.write("Rotate's loads, transposes and stores alone (no arithmetic; float, n = 1024), ns per vector: %s%s\n"
+                  % (moves, "" if best_rotate is None else
+                     "; the ≥3× target at n = 1e3 needs ≤ %s in all" % fmt_ns(best_rotate / 3)))
     out.write("Scalar path slower than the best peer's scalar code: %s\n"
               % ("none" if not scalar_misses else "; ".join(scalar_misses)))
     out.write("Scalar path slower than that code at the same (baseline) instruction set: %s\n"

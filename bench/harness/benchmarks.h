@@ -15,10 +15,16 @@ namespace lqbench {
 //   lq/<op>/<f|d>/<isa>/<n>   peer/<peer>/<op>/<f|d>/<n>   memcpy/<op>/<f|d>/<n>
 template <typename T> void register_group(Op op, std::size_t n, bool with_peers);
 
-// Registers the divider's throughput (divider.cpp): ns per scalar
+// Registers the divider's throughput (limits/divider.cpp): ns per scalar
 // division and square root, float and double, as
 //   limit/<divide|sqrt>/<f|d>/<operations per pass>
 void register_divider();
+
+// Registers rotate's data movement alone (limits/moves.cpp, x86 builds
+// with LQ_BENCH_MOVES): ns per float vector of its loads, transposes and
+// stores at every SIMD ISA the CPU has, as
+//   limit/moves/rotate/f/<isa>/<n>
+void register_moves();
 
 // Runs every operation of every peer on a small input and compares it
 // with libquat (orientations up to sign; Euler angles through libquat's

@@ -120,6 +120,9 @@ int main(int argc, char **argv)
             lqbench::register_group<double>(op.op, n, with_peers);
         }
     lqbench::register_divider();
+#ifdef LQ_BENCH_MOVES
+    lqbench::register_moves();
+#endif
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();
     (void)lq_isa_force(initial);
