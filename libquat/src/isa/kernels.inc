@@ -73,6 +73,17 @@
  * waiting on that chain and its latency shows, most one lane wide. */
 #define KGROUP 8
 
+/* One lane wide, transform_points' loop runs four elements per pass:
+ * each element's work is short enough that the loop's own instructions
+ * count (n = 1000, ns per point, float / double: 1.96 -> 1.64 /
+ * 1.67 -> 1.63). Two blocks per pass made the SIMD loops no faster. */
+#undef KUNROLL_W1
+#if VW == 1
+#  define KUNROLL_W1 _Pragma("GCC unroll 4")
+#else
+#  define KUNROLL_W1
+#endif
+
 /* VW vectors (3 numbers each, s apart) from AoS p: the shuffle transpose
  * when packed, else three gathers. Always inlined, as k_st3: GCC's
  * growth limit for the whole ISA file left them out of line in the
@@ -1130,6 +1141,7 @@ LQ_ALWAYS_INLINE void LOCAL(k_transform_gen)(const M4 *t, const R *p, size_t ps,
     for (r = 0; r < 4; ++r)
         for (c = 0; c < 4; ++c)
             m[r][c] = VOP(set1)(t->m[r][c]);
+    KUNROLL_W1
     for (; i + VW <= n; i += VW) {
         V x, y, z, res[4];
         LOCAL(k_ld3)(p + i * ps, ps, &x, &y, &z);
