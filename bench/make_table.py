@@ -85,6 +85,30 @@ def moves_line(t):
     return ", ".join(parts)
 
 
+def traffic_line(t):
+    """The streamed operations' traffic alone (limit/traffic/<op>/f/<n>)
+    beside libquat's best time for the same row and, where the row has a
+    ratio target, the time that target needs: "" when none were run."""
+    parts = []
+    for k in sorted(t):
+        f = k.split("/")
+        if len(f) != 5 or f[:2] != ["limit", "traffic"] or not f[4].isdigit():
+            continue
+        op, p, n = f[2], f[3], int(f[4])
+        floor = t[k] / n
+        lq = [v / n for kk, v in t.items() if kk.startswith("lq/%s/%s/" % (op, p)) and kk.endswith("/%d" % n)]
+        peers = peer_times(t, PEERS, op, p, n)
+        s = "%s %s" % (op, fmt_ns(floor))
+        if lq:
+            s += " (libquat %s, %.0f%%" % (fmt_ns(min(lq)), 100 * floor / min(lq))
+            for kind, bound, only in TARGETS.get((op, p), []):
+                if kind == "ratio" and (only is None or n in only) and peers:
+                    s += "; the ≥%g× target needs %s" % (bound, fmt_ns(min(peers.values()) / bound))
+            s += ")"
+        parts.append(s)
+    return "; ".join(parts)
+
+
 def load(path, field):
     try:
         with open(path) as f:
@@ -171,6 +195,7 @@ def main():
 
     divider = divider_line(t)
     moves = moves_line(t)
+    traffic = traffic_line(t)
     t = {k: v for k, v in t.items() if k.split("/")[0] in ("lq", "peer", "memcpy") and k.rsplit("/", 1)[-1].isdigit()}
     if not t:
         sys.exit("make_table.py: no lq_bench results in " + args.results)
@@ -265,6 +290,9 @@ def main():
         out.write("Rotate's loads, transposes and stores alone (no arithmetic; float, n = 1024), ns per vector: %s%s\n"
                   % (moves, "" if best_rotate is None else
                      "; the ≥3× target at n = 1e3 needs ≤ %s in all" % fmt_ns(best_rotate / 3)))
+    if traffic:
+        out.write("Streamed traffic alone (the inputs read, the output written with whole-line streaming stores, "
+                  "no arithmetic; float, n = 1e7), ns per element: %s\n" % traffic)
     out.write("Scalar path slower than the best peer's scalar code: %s\n"
               % ("none" if not scalar_misses else "; ".join(scalar_misses)))
     out.write("Scalar path slower than that code at the same (baseline) instruction set: %s\n"

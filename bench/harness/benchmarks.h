@@ -26,6 +26,12 @@ void register_divider();
 //   limit/moves/rotate/f/<isa>/<n>
 void register_moves();
 
+// Registers the streamed operations' memory traffic alone at n
+// (limits/traffic.cpp, x86 builds with LQ_BENCH_MOVES): their arrays
+// read and their output streamed, with no arithmetic, as
+//   limit/traffic/<op>/f/<n>
+void register_traffic(std::size_t n);
+
 // Runs every operation of every peer on a small input and compares it
 // with libquat (orientations up to sign; Euler angles through libquat's
 // from_euler of the peer's convention). Returns "ok" or a list of the
