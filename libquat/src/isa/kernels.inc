@@ -1336,10 +1336,10 @@ static inline void LOCAL(k_shepperd)(const V a[9], V *qw, V *qx, V *qy, V *qz)
 /* The scalar function's main path, for blocks whose squared entries sum
  * to at most 16 (so all lie in [−4, 4]: no rescaling): Shepperd's step
  * (k_shepperd), then normalize and the canonical sign, in the core's
- * operations. Other
- * blocks go through the scalar core. In groups (KGROUP): the group's
- * unnormalised quaternions, then their normalization (n = 1000, ns per
- * matrix, float / double: scalar 17.6 -> 13.9 / 20.1 -> 15.6, SSE2
+ * operations. Other blocks go through the scalar core. In groups
+ * (KGROUP): the group's unnormalised quaternions, then their
+ * normalization (n = 1000, ns per matrix, float / double: scalar
+ * 17.6 -> 13.9 / 20.1 -> 15.6, SSE2
  * 6.6 -> 5.8 / 13.7 -> 11.8, AVX2 2.8 -> 2.3 / 6.3 -> 4.7, AVX-512
  * 1.8 -> 1.5 / 3.7 -> 3.1). */
 static void LOCAL(k_mat3_to_quat)(const R *mp, size_t ms, R *o, size_t os, size_t n)
