@@ -60,29 +60,32 @@ def compare_scalar(op, p, n, scalar, speers, misses):
     return "MISS (%.2f×)" % (scalar / speers[best])
 
 
+def limit_rows(t, *prefix):
+    """The limit/<prefix...>/<rest...>/<n> rows of t as (rest fields, n,
+    ns per element), sorted by name."""
+    head = ["limit"] + list(prefix)
+    for k in sorted(t):
+        f = k.split("/")
+        if f[:len(head)] == head and len(f) > len(head) and f[-1].isdigit():
+            yield f[len(head):-1], int(f[-1]), t[k] / int(f[-1])
+
+
 def divider_line(t):
     """The divider's throughput rows (limit/<divide|sqrt>/<f|d>/<ops>) as
     "divide f 0.67, sqrt f 1.21, ...", or "" when none were run."""
-    parts = []
-    for p in ("f", "d"):
-        for kind in ("divide", "sqrt"):
-            for k, v in t.items():
-                f = k.split("/")
-                if len(f) == 4 and f[:3] == ["limit", kind, p] and f[3].isdigit():
-                    parts.append("%s %s %s" % (kind, p, fmt_ns(v / int(f[3]))))
-    return ", ".join(parts)
+    times = {}
+    for kind in ("divide", "sqrt"):
+        for rest, _, ns in limit_rows(t, kind):
+            times[(rest[0], kind)] = ns
+    return ", ".join("%s %s %s" % (kind, p, fmt_ns(times[(p, kind)]))
+                     for p in ("f", "d") for kind in ("divide", "sqrt") if (p, kind) in times)
 
 
 def moves_line(t):
     """Rotate's data movement alone (limit/moves/rotate/f/<isa>/<n>) as
     "sse2 0.347, avx2 0.199, ..." ns per vector, or "" when not run."""
-    parts = []
-    for isa in ISAS:
-        for k, v in t.items():
-            f = k.split("/")
-            if len(f) == 6 and f[:4] == ["limit", "moves", "rotate", "f"] and f[4] == isa and f[5].isdigit():
-                parts.append("%s %s" % (isa, fmt_ns(v / int(f[5]))))
-    return ", ".join(parts)
+    times = {rest[0]: ns for rest, _, ns in limit_rows(t, "moves", "rotate", "f")}
+    return ", ".join("%s %s" % (isa, fmt_ns(times[isa])) for isa in ISAS if isa in times)
 
 
 def traffic_line(t):
@@ -90,13 +93,8 @@ def traffic_line(t):
     beside libquat's best time for the same row and, where the row has a
     ratio target, the time that target needs: "" when none were run."""
     parts = []
-    for k in sorted(t):
-        f = k.split("/")
-        if len(f) != 5 or f[:2] != ["limit", "traffic"] or not f[4].isdigit():
-            continue
-        op, p, n = f[2], f[3], int(f[4])
-        floor = t[k] / n
-        lq = [v / n for kk, v in t.items() if kk.startswith("lq/%s/%s/" % (op, p)) and kk.endswith("/%d" % n)]
+    for (op, p), n, floor in ((r, n, ns) for r, n, ns in limit_rows(t, "traffic") if len(r) == 2):
+        lq = [t[q] / n for q in ("lq/%s/%s/%s/%d" % (op, p, isa, n) for isa in ISAS) if q in t]
         peers = peer_times(t, PEERS, op, p, n)
         s = "%s %s" % (op, fmt_ns(floor))
         if lq:

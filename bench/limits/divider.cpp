@@ -36,7 +36,9 @@ template <typename T> inline void keep_in_register(T &x)
 #endif
 }
 
-template <typename T> void run_divider(benchmark::State &st, bool root)
+// Root: the chains take square roots, else divisions (a template
+// parameter, so the timed loop holds one kind of operation).
+template <typename T, bool Root> void run_divider(benchmark::State &st)
 {
     T x[kChains];
     const T c = T(1.7);
@@ -47,7 +49,7 @@ template <typename T> void run_divider(benchmark::State &st, bool root)
             for (int k = 0; k < kChains; ++k) {
                 // c / x alternates between two values; sqrt(x + c) tends
                 // to an irrational fixed point: full-width operands.
-                x[k] = root ? std::sqrt(x[k] + c) : c / x[k];
+                x[k] = Root ? std::sqrt(x[k] + c) : c / x[k];
                 keep_in_register(x[k]);
             }
         }
@@ -63,18 +65,15 @@ template <typename T> void run_divider(benchmark::State &st, bool root)
 void register_divider()
 {
     const std::string n = std::to_string(kSteps * kChains);
-    benchmark::RegisterBenchmark(("limit/divide/f/" + n).c_str(),
-                                 [](benchmark::State &st) { run_divider<float>(st, false); })
-        ->UseRealTime();
-    benchmark::RegisterBenchmark(("limit/sqrt/f/" + n).c_str(),
-                                 [](benchmark::State &st) { run_divider<float>(st, true); })
-        ->UseRealTime();
-    benchmark::RegisterBenchmark(("limit/divide/d/" + n).c_str(),
-                                 [](benchmark::State &st) { run_divider<double>(st, false); })
-        ->UseRealTime();
-    benchmark::RegisterBenchmark(("limit/sqrt/d/" + n).c_str(),
-                                 [](benchmark::State &st) { run_divider<double>(st, true); })
-        ->UseRealTime();
+    const struct {
+        const char *name;
+        void (*run)(benchmark::State &);
+    } rows[] = {{"divide/f/", run_divider<float, false>},
+                {"sqrt/f/", run_divider<float, true>},
+                {"divide/d/", run_divider<double, false>},
+                {"sqrt/d/", run_divider<double, true>}};
+    for (const auto &r : rows)
+        benchmark::RegisterBenchmark(("limit/" + std::string(r.name) + n).c_str(), r.run)->UseRealTime();
 }
 
 } // namespace lqbench

@@ -48,9 +48,8 @@ void run_traffic(benchmark::State &st, const Pattern &pat, std::size_t n)
     std::vector<const float *> ptr;
     for (const Array<float> &a : g_in)
         ptr.push_back(a.data());
-    Array<float> &out = g_out;
     for (auto _ : st) {
-        lq_traffic_avx512(int(ptr.size()), ptr.data(), pat.in.data(), out.data(), pat.out, n);
+        lq_traffic_avx512(int(ptr.size()), ptr.data(), pat.in.data(), g_out.data(), pat.out, n);
         benchmark::ClobberMemory();
     }
     st.SetItemsProcessed(std::int64_t(st.iterations()) * std::int64_t(n));
