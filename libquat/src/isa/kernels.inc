@@ -1005,21 +1005,52 @@ static inline void LOCAL(k_to_mat_core)(const R *q, size_t qs, R *o, size_t os, 
 }
 
 #ifdef VM9
-/* The whole blocks of n packed 3×3 outputs through k_st9 (its streaming
- * stores where nt), one block at a time: in groups AVX-512 took longer
- * (double: 1.65 -> 2.3 ns). Returns the number of matrices written. */
+/* Whole blocks of packed 3×3 outputs through k_st9 (its streaming stores
+ * where nt) until a block has a lane outside the core's main branch;
+ * returns the number of matrices written. Each pass loads the next block
+ * and takes its scale 2/|q|² before making this block's matrices, so the
+ * division's latency is off the path from load to store (AVX-512, n =
+ * 1000, ns per matrix: float 0.79 -> 0.64, double 1.77 -> 1.30). The
+ * block for the core is left to the caller, so that no call sits in this
+ * loop: with one there GCC kept the next block's registers on the stack
+ * and the gain was gone. */
+static size_t LOCAL(k_to_mat3_st9_run)(const R *q, size_t qs, R *o, size_t n, int nt)
+{
+    const size_t nb = n / VW;
+    size_t b;
+    V w = VOP(set1)(RC(0.0)), x = w, y = w, z = w, s = w;
+    M ok = VOP(eq)(w, w);
+    for (b = 0; b <= nb; ++b) {
+        V nw = w, nx = x, ny = y, nz = z, ns = s;
+        M nok = ok;
+        if (b < nb) {
+            VOP(ld4)(q + b * VW * qs, qs, &nw, &nx, &ny, &nz);
+            ns = LOCAL(k_quat_m3_scale)(nw, nx, ny, nz, &nok);
+        }
+        if (b > 0) {
+            V e[3][3];
+            if (VOP(bits)(ok) != KFULL)
+                return (b - 1) * VW;
+            LOCAL(k_quat_m3_of_scale)(s, w, x, y, z, e);
+            LOCAL(k_st9)(o + 9 * (b - 1) * VW, e, nt);
+        }
+        w = nw, x = nx, y = ny, z = nz, s = ns, ok = nok;
+    }
+    return nb * VW;
+}
+
+/* The whole blocks of n packed 3×3 outputs: k_to_mat3_st9_run, and the
+ * core for each block it stops at. Returns the number of matrices
+ * written. */
 static size_t LOCAL(k_to_mat3_st9)(const R *q, size_t qs, R *o, size_t n, int nt)
 {
     size_t i = 0;
-    for (; i + VW <= n; i += VW) {
-        V w, x, y, z, e[3][3];
-        M ok;
-        VOP(ld4)(q + i * qs, qs, &w, &x, &y, &z);
-        LOCAL(k_quat_m3)(w, x, y, z, e, &ok);
-        if (VOP(bits)(ok) != KFULL)
+    while (i + VW <= n) {
+        i += LOCAL(k_to_mat3_st9_run)(q + i * qs, qs, o + 9 * i, n - i, nt);
+        if (i + VW <= n) {
             LOCAL(k_to_mat_core)(q + i * qs, qs, o + 9 * i, 9, 3);
-        else
-            LOCAL(k_st9)(o + 9 * i, e, nt);
+            i += VW;
+        }
     }
     return i;
 }
