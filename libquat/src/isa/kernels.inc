@@ -267,12 +267,22 @@ static inline V LOCAL(k_norm2)(V w, V x, V y, V z, M *in_range)
  * (VM9: AVX-512's two-source permutes, NEON's ld3/st3). Under SSE2 and
  * AVX2 the 4-number route measured 2–36 % faster (most for float
  * to_mat3); one lane wide both are the same nine stores and loads. */
-static inline void LOCAL(k_st9)(R *p, V e[3][3], int nt)
+static inline void LOCAL(k_st9)(R *p, V e[3][3], int nt, int rec)
 {
     R col[3][3 * VW];
     int c, b;
-    for (c = 0; c < 3; ++c)
+    for (c = 0; c < 3; ++c) {
+#if defined(VREC4) && defined(VREC3)
+        /* Lanes in the shim's record order (k_ld4o): the first transposes
+         * take them back, by their own index vectors. */
+        if (rec) {
+            VOP(st3r)(col[c], e[0][c], e[1][c], e[2][c]);
+            continue;
+        }
+#endif
         VOP(st3)(col[c], e[0][c], e[1][c], e[2][c]);
+    }
+    (void)rec;
     for (b = 0; b < 3; ++b) {
         const V x = VOP(loadu)(col[0] + VW * b), y = VOP(loadu)(col[1] + VW * b), z = VOP(loadu)(col[2] + VW * b);
         if (nt)
@@ -1017,6 +1027,11 @@ static inline void LOCAL(k_to_mat_core)(const R *q, size_t qs, R *o, size_t os, 
 static size_t LOCAL(k_to_mat3_st9_run)(const R *q, size_t qs, R *o, size_t n, int nt)
 {
     const size_t nb = n / VW;
+#if defined(VREC4) && defined(VREC3)
+    const int rec = qs == 4;
+#else
+    const int rec = 0;
+#endif
     size_t b;
     V w = VOP(set1)(RC(0.0)), x = w, y = w, z = w, s = w;
     M ok = VOP(eq)(w, w);
@@ -1024,7 +1039,7 @@ static size_t LOCAL(k_to_mat3_st9_run)(const R *q, size_t qs, R *o, size_t n, in
         V nw = w, nx = x, ny = y, nz = z, ns = s;
         M nok = ok;
         if (b < nb) {
-            VOP(ld4)(q + b * VW * qs, qs, &nw, &nx, &ny, &nz);
+            LOCAL(k_ld4o)(rec, q + b * VW * qs, qs, &nw, &nx, &ny, &nz);
             ns = LOCAL(k_quat_m3_scale)(nw, nx, ny, nz, &nok);
         }
         if (b > 0) {
@@ -1032,7 +1047,7 @@ static size_t LOCAL(k_to_mat3_st9_run)(const R *q, size_t qs, R *o, size_t n, in
             if (VOP(bits)(ok) != KFULL)
                 return (b - 1) * VW;
             LOCAL(k_quat_m3_of_scale)(s, w, x, y, z, e);
-            LOCAL(k_st9)(o + 9 * (b - 1) * VW, e, nt);
+            LOCAL(k_st9)(o + 9 * (b - 1) * VW, e, nt, rec);
         }
         w = nw, x = nx, y = ny, z = nz, s = ns, ok = nok;
     }
