@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <cstring>
 #include <string>
+#include <type_traits>
 
 namespace lqbench {
 
@@ -108,6 +109,10 @@ template <typename T> void register_group(Op op, std::size_t n, bool with_peers)
         benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State &st) { run_peer<T>(st, op, p, n); })
             ->UseRealTime();
     }
+#ifdef LQ_BENCH_MOVES
+    if constexpr (std::is_same_v<T, float>)
+        register_traffic(op, n);
+#endif
     std::string name = "memcpy" + tail + ns;
     benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State &st) { run_memcpy<T>(st, op, n); })
         ->UseRealTime();

@@ -11,7 +11,8 @@ namespace lqbench {
 
 // Registers, in this order (which is the run order): libquat's batch call
 // for `op` at every ISA lq_isa_supported() reports, each peer that has
-// the operation (when with_peers), and memcpy of the bytes the operation moves. Names:
+// the operation (when with_peers), its streamed traffic (float, n = kTrafficN,
+// register_traffic), and memcpy of the bytes the operation moves. Names:
 //   lq/<op>/<f|d>/<isa>/<n>   peer/<peer>/<op>/<f|d>/<n>   memcpy/<op>/<f|d>/<n>
 template <typename T> void register_group(Op op, std::size_t n, bool with_peers);
 
@@ -26,11 +27,17 @@ void register_divider();
 //   limit/moves/rotate/f/<isa>/<n>
 void register_moves();
 
-// Registers the streamed operations' memory traffic alone at n
-// (limits/traffic.cpp, x86 builds with LQ_BENCH_MOVES): their arrays
-// read and their output streamed, with no arithmetic, as
+// The size of the streamed-traffic rows.
+inline constexpr std::size_t kTrafficN = 10000000;
+
+// Registers op's memory traffic alone (limits/traffic.cpp, x86 builds
+// with LQ_BENCH_MOVES) when op is one of the streamed operations and n is
+// kTrafficN: the arrays of op's float rows read and its output streamed,
+// with no arithmetic, as
 //   limit/traffic/<op>/f/<n>
-void register_traffic(std::size_t n);
+// register_group calls it after op's float peers, while their arrays are
+// alive.
+void register_traffic(Op op, std::size_t n);
 
 // Runs every operation of every peer on a small input and compares it
 // with libquat (orientations up to sign; Euler angles through libquat's

@@ -122,8 +122,6 @@ int main(int argc, char **argv)
     lqbench::register_divider();
 #ifdef LQ_BENCH_MOVES
     lqbench::register_moves();
-    if (!quick)
-        lqbench::register_traffic(10000000);
 #endif
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();

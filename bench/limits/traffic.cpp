@@ -4,8 +4,9 @@
 // kernels write large outputs (traffic_avx512.c), and no arithmetic
 // beyond one addition per register. memcpy of the same bytes (the `mem`
 // column) reads half and writes half; these rows read and write what the
-// operation does, so they are the floor a streamed kernel can approach.
-// Registered where the CPU has AVX-512 (lq_isa_supported).
+// operation does, on the operation's own arrays, so they are the floor a
+// streamed kernel can approach. Registered within the operation's group
+// (benchmarks.cpp), where the CPU has AVX-512 (lq_isa_supported).
 #include "benchmarks.h"
 #include "inputs.h"
 #include "moves.h"
@@ -22,34 +23,54 @@ namespace lqbench {
 namespace {
 
 struct Pattern {
-    const char *op;
+    Op op;
     std::vector<int> in; // floats per element of each input array
     int out;             // floats per element of the output
 };
 
-// The arrays of the pattern last run, kept between its repetitions as the
-// operations' inputs are (freshly zeroed arrays took longer on the first
-// passes, with the zeroing's lines still being written back).
-const Pattern *g_pattern = nullptr;
-std::vector<Array<float>> g_in;
-Array<float> g_out;
+const Pattern kPatterns[] = {{Op::rotate, {3}, 3},         {Op::rotate_each, {4, 3}, 3}, {Op::mul, {4, 4}, 4},
+                             {Op::normalize, {4}, 4},      {Op::nlerp, {4, 4, 1}, 4},    {Op::to_mat3, {4}, 9}};
+
+// The arrays the operation's own rows read and write (lq_calls.h), in
+// the order of the pattern's inputs: the same numbers at the same
+// addresses, while its group is alive. The floor moved with the
+// allocation and the arrays' contents here (to_mat3, separate runs: 0.65
+// to 1.6 ns per element), so one measured on arrays of its own, as these
+// rows were, was not the kernel's.
+void op_arrays(Op op, Inputs<float> &in, std::vector<const float *> &ptr, float *&out)
+{
+    constexpr auto W = QuatLayout::wxyz;
+    switch (op) {
+    case Op::rotate:
+        ptr = {in.vecs()};
+        break;
+    case Op::rotate_each:
+        ptr = {in.quats_a(W), in.vecs()};
+        break;
+    case Op::mul:
+        ptr = {in.quats_a(W), in.quats_b(W)};
+        break;
+    case Op::normalize:
+        ptr = {in.quats_a(W)};
+        break;
+    case Op::nlerp:
+        ptr = {in.quats_a(W), in.quats_b(W), in.t()};
+        break;
+    default: // to_mat3
+        ptr = {in.quats_a(W)};
+        break;
+    }
+    out = in.out(op == Op::to_mat3 ? 9 : op == Op::rotate || op == Op::rotate_each ? 3 : 4);
+}
 
 void run_traffic(benchmark::State &st, const Pattern &pat, std::size_t n)
 {
-    if (g_pattern != &pat) {
-        release_inputs();
-        g_in.clear();
-        g_out = Array<float>();
-        for (int s : pat.in)
-            g_in.emplace_back(std::size_t(s) * n);
-        g_out = Array<float>(std::size_t(pat.out) * n);
-        g_pattern = &pat;
-    }
+    Inputs<float> &in = inputs_for<float>(pat.op, n);
     std::vector<const float *> ptr;
-    for (const Array<float> &a : g_in)
-        ptr.push_back(a.data());
+    float *out = nullptr;
+    op_arrays(pat.op, in, ptr, out);
     for (auto _ : st) {
-        lq_traffic_avx512(int(ptr.size()), ptr.data(), pat.in.data(), g_out.data(), pat.out, n);
+        lq_traffic_avx512(int(ptr.size()), ptr.data(), pat.in.data(), out, pat.out, n);
         benchmark::ClobberMemory();
     }
     st.SetItemsProcessed(std::int64_t(st.iterations()) * std::int64_t(n));
@@ -58,15 +79,14 @@ void run_traffic(benchmark::State &st, const Pattern &pat, std::size_t n)
 
 } // namespace
 
-void register_traffic(std::size_t n)
+void register_traffic(Op op, std::size_t n)
 {
-    static const Pattern patterns[] = {{"rotate", {3}, 3},       {"rotate_each", {4, 3}, 3},
-                                       {"mul", {4, 4}, 4},       {"normalize", {4}, 4},
-                                       {"nlerp", {4, 4, 1}, 4},  {"to_mat3", {4}, 9}};
-    if (!(lq_isa_supported() & (1u << LQ_ISA_AVX512)) || n % 16 != 0)
+    if (n != kTrafficN || !(lq_isa_supported() & (1u << LQ_ISA_AVX512)))
         return;
-    for (const Pattern &p : patterns) {
-        const std::string name = std::string("limit/traffic/") + p.op + "/f/" + std::to_string(n);
+    for (const Pattern &p : kPatterns) {
+        if (p.op != op)
+            continue;
+        const std::string name = std::string("limit/traffic/") + op_info(op).name + "/f/" + std::to_string(n);
         benchmark::RegisterBenchmark(name.c_str(), [&p, n](benchmark::State &st) { run_traffic(st, p, n); })
             ->UseRealTime();
     }
