@@ -77,16 +77,17 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
 endif()
 # Rotate's data movement alone at each x86 SIMD ISA (limits/moves_body.inc):
 # libquat's own lane shims, each file at its ISA's flags as in the library;
-# and the streamed operations' memory traffic alone (limits/traffic.cpp,
-# whole-line AVX-512 streaming stores).
+# the streamed operations' memory traffic alone (limits/traffic.cpp,
+# whole-line AVX-512 streaming stores); and the issue rate of 256-bit
+# arithmetic and shuffles (limits/pipes_avx2.c).
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
-    add_library(lq_bench_moves STATIC limits/moves_sse2.c limits/moves_avx2.c limits/moves_avx512.c
+    add_library(lq_bench_moves STATIC limits/moves_sse2.c limits/moves_avx2.c limits/pipes_avx2.c limits/moves_avx512.c
         limits/traffic_avx512.c)
     target_include_directories(lq_bench_moves PRIVATE ${PROJECT_SOURCE_DIR}/libquat/src/isa)
     set_target_properties(lq_bench_moves PROPERTIES C_STANDARD 99)
     target_compile_options(lq_bench_moves PRIVATE ${_lq_bench_warn} -O3)
     set_source_files_properties(limits/moves_sse2.c PROPERTIES COMPILE_OPTIONS "-msse2")
-    set_source_files_properties(limits/moves_avx2.c PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+    set_source_files_properties(limits/moves_avx2.c limits/pipes_avx2.c PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
     set_source_files_properties(limits/moves_avx512.c limits/traffic_avx512.c PROPERTIES
         COMPILE_OPTIONS "-mavx512f;-mavx512vl;-mavx512dq;-mavx512bw;-mfma")
     target_sources(lq_bench PRIVATE limits/moves.cpp limits/traffic.cpp)

@@ -88,6 +88,14 @@ def moves_line(t):
     return ", ".join("%s %s" % (isa, fmt_ns(times[isa])) for isa in ISAS if isa in times)
 
 
+def pipes_line(t):
+    """The issue rate of 256-bit operations (limit/pipes/avx2/<kind>/<n>)
+    as "arith 0.070, shuffle 0.070, mixed 0.070" ns per operation, or ""
+    when not run."""
+    times = {rest[1]: ns for rest, _, ns in limit_rows(t, "pipes") if len(rest) == 2}
+    return ", ".join("%s %s" % (k, fmt_ns(times[k])) for k in ("arith", "shuffle", "mixed") if k in times)
+
+
 def traffic_line(t):
     """The streamed operations' traffic alone (limit/traffic/<op>/f/<n>)
     beside libquat's best time for the same row and, where the row has a
@@ -193,6 +201,7 @@ def main():
 
     divider = divider_line(t)
     moves = moves_line(t)
+    pipes = pipes_line(t)
     traffic = traffic_line(t)
     t = {k: v for k, v in t.items() if k.split("/")[0] in ("lq", "peer", "memcpy") and k.rsplit("/", 1)[-1].isdigit()}
     if not t:
@@ -288,6 +297,9 @@ def main():
         out.write("Rotate's loads, transposes and stores alone (no arithmetic; float, n = 1024), ns per vector: %s%s\n"
                   % (moves, "" if best_rotate is None else
                      "; the ≥3× target at n = 1e3 needs ≤ %s in all" % fmt_ns(best_rotate / 3)))
+    if pipes:
+        out.write("256-bit operations issued, independent of each other (vmulps and vaddps; in-lane shuffles; "
+                  "the two mixed 2:1), ns per operation: %s\n" % pipes)
     if traffic:
         out.write("Streamed traffic alone (the inputs read, the output written with whole-line streaming stores, "
                   "no arithmetic; float, n = 1e7), ns per element: %s\n" % traffic)

@@ -25,6 +25,9 @@ void register_divider();
 // with LQ_BENCH_MOVES): ns per float vector of its loads, transposes and
 // stores at every SIMD ISA the CPU has, as
 //   limit/moves/rotate/f/<isa>/<n>
+// and, where the CPU has AVX2, ns per 256-bit operation issued
+// (limits/pipes_avx2.c: arithmetic, in-lane shuffles, or both mixed), as
+//   limit/pipes/avx2/<arith|shuffle|mixed>/<operations per pass>
 void register_moves();
 
 // The size of the streamed-traffic rows.
