@@ -37,10 +37,10 @@ const Pattern kPatterns[] = {{Op::rotate, {3}, 3},         {Op::rotate_each, {4,
 // allocation and the arrays' contents here (to_mat3, separate runs: 0.65
 // to 1.6 ns per element), so one measured on arrays of its own, as these
 // rows were, was not the kernel's.
-void op_arrays(Op op, Inputs<float> &in, std::vector<const float *> &ptr, float *&out)
+void op_arrays(const Pattern &pat, Inputs<float> &in, std::vector<const float *> &ptr, float *&out)
 {
     constexpr auto W = QuatLayout::wxyz;
-    switch (op) {
+    switch (pat.op) {
     case Op::rotate:
         ptr = {in.vecs()};
         break;
@@ -60,7 +60,7 @@ void op_arrays(Op op, Inputs<float> &in, std::vector<const float *> &ptr, float 
         ptr = {in.quats_a(W)};
         break;
     }
-    out = in.out(op == Op::to_mat3 ? 9 : op == Op::rotate || op == Op::rotate_each ? 3 : 4);
+    out = in.out(pat.out);
 }
 
 void run_traffic(benchmark::State &st, const Pattern &pat, std::size_t n)
@@ -68,7 +68,7 @@ void run_traffic(benchmark::State &st, const Pattern &pat, std::size_t n)
     Inputs<float> &in = inputs_for<float>(pat.op, n);
     std::vector<const float *> ptr;
     float *out = nullptr;
-    op_arrays(pat.op, in, ptr, out);
+    op_arrays(pat, in, ptr, out);
     for (auto _ : st) {
         lq_traffic_avx512(int(ptr.size()), ptr.data(), pat.in.data(), out, pat.out, n);
         benchmark::ClobberMemory();
