@@ -36,8 +36,8 @@ void run_pipes(benchmark::State &st, int kind, std::size_t passes)
 {
     for (auto _ : st)
         lq_pipes_avx2(kind, passes);
-    st.SetItemsProcessed(std::int64_t(st.iterations()) * std::int64_t(12 * passes));
-    st.counters["n"] = double(12 * passes);
+    st.SetItemsProcessed(std::int64_t(st.iterations()) * std::int64_t(LQ_PIPES_PER_PASS * passes));
+    st.counters["n"] = double(LQ_PIPES_PER_PASS * passes);
 }
 
 } // namespace
@@ -67,7 +67,7 @@ void register_moves()
         int kind;
     } mixes[] = {{"arith", LQ_PIPES_ARITH}, {"shuffle", LQ_PIPES_SHUFFLE}, {"mixed", LQ_PIPES_MIXED}};
     for (const auto &m : mixes) {
-        const std::string name = std::string("limit/pipes/avx2/") + m.name + "/" + std::to_string(12 * passes);
+        const std::string name = std::string("limit/pipes/avx2/") + m.name + "/" + std::to_string(LQ_PIPES_PER_PASS * passes);
         const int kind = m.kind;
         benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State &st) { run_pipes(st, kind, passes); })
             ->UseRealTime();

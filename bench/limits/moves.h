@@ -26,6 +26,7 @@ void lq_traffic_avx512(int k, const float *const *in, const int *sizes, float *o
  * one kind: 6 vmulps and 6 vaddps; 12 in-lane shuffles; or 4 vmulps, 4
  * vaddps and 4 shuffles. */
 enum { LQ_PIPES_ARITH, LQ_PIPES_SHUFFLE, LQ_PIPES_MIXED };
+enum { LQ_PIPES_PER_PASS = 12 };
 void lq_pipes_avx2(int kind, size_t passes);
 
 #ifdef __cplusplus

@@ -22,55 +22,59 @@ namespace lqbench {
 
 namespace {
 
-struct Pattern {
-    Op op;
-    std::vector<int> in; // floats per element of each input array
-    int out;             // floats per element of the output
-};
-
-const Pattern kPatterns[] = {{Op::rotate, {3}, 3},         {Op::rotate_each, {4, 3}, 3}, {Op::mul, {4, 4}, 4},
-                             {Op::normalize, {4}, 4},      {Op::nlerp, {4, 4, 1}, 4},    {Op::to_mat3, {4}, 9}};
-
-// The arrays the operation's own rows read and write (lq_calls.h), in
-// the order of the pattern's inputs: the same numbers at the same
-// addresses, while its group is alive. The floor moved with the
+// The arrays the operation's own rows read and write (lq_calls.h), with
+// the floats per element of each input, for the streamed operations;
+// false for the others. The output holds op_info(op).reals_out floats per
+// element. Shared with those rows, the arrays carry the same numbers at
+// the same addresses while the group is alive. The floor moved with the
 // allocation and the arrays' contents here (to_mat3, separate runs: 0.65
 // to 1.6 ns per element), so one measured on arrays of its own, as these
-// rows were, was not the kernel's.
-void op_arrays(const Pattern &pat, Inputs<float> &in, std::vector<const float *> &ptr, float *&out)
+// rows were, was not the kernel's. in = nullptr: only whether op is one.
+bool op_arrays(Op op, Inputs<float> *in, std::vector<const float *> &ptr, std::vector<int> &sizes)
 {
     constexpr auto W = QuatLayout::wxyz;
-    switch (pat.op) {
+    switch (op) {
     case Op::rotate:
-        ptr = {in.vecs()};
-        break;
+        sizes = {3};
+        if (in)
+            ptr = {in->vecs()};
+        return true;
     case Op::rotate_each:
-        ptr = {in.quats_a(W), in.vecs()};
-        break;
+        sizes = {4, 3};
+        if (in)
+            ptr = {in->quats_a(W), in->vecs()};
+        return true;
     case Op::mul:
-        ptr = {in.quats_a(W), in.quats_b(W)};
-        break;
+        sizes = {4, 4};
+        if (in)
+            ptr = {in->quats_a(W), in->quats_b(W)};
+        return true;
     case Op::normalize:
-        ptr = {in.quats_a(W)};
-        break;
+    case Op::to_mat3:
+        sizes = {4};
+        if (in)
+            ptr = {in->quats_a(W)};
+        return true;
     case Op::nlerp:
-        ptr = {in.quats_a(W), in.quats_b(W), in.t()};
-        break;
-    default: // to_mat3
-        ptr = {in.quats_a(W)};
-        break;
+        sizes = {4, 4, 1};
+        if (in)
+            ptr = {in->quats_a(W), in->quats_b(W), in->t()};
+        return true;
+    default:
+        return false;
     }
-    out = in.out(pat.out);
 }
 
-void run_traffic(benchmark::State &st, const Pattern &pat, std::size_t n)
+void run_traffic(benchmark::State &st, Op op, std::size_t n)
 {
-    Inputs<float> &in = inputs_for<float>(pat.op, n);
+    Inputs<float> &in = inputs_for<float>(op, n);
     std::vector<const float *> ptr;
-    float *out = nullptr;
-    op_arrays(pat, in, ptr, out);
+    std::vector<int> sizes;
+    op_arrays(op, &in, ptr, sizes);
+    const int out_size = op_info(op).reals_out;
+    float *out = in.out(out_size);
     for (auto _ : st) {
-        lq_traffic_avx512(int(ptr.size()), ptr.data(), pat.in.data(), out, pat.out, n);
+        lq_traffic_avx512(int(ptr.size()), ptr.data(), sizes.data(), out, out_size, n);
         benchmark::ClobberMemory();
     }
     st.SetItemsProcessed(std::int64_t(st.iterations()) * std::int64_t(n));
@@ -81,15 +85,13 @@ void run_traffic(benchmark::State &st, const Pattern &pat, std::size_t n)
 
 void register_traffic(Op op, std::size_t n)
 {
-    if (n != kTrafficN || !(lq_isa_supported() & (1u << LQ_ISA_AVX512)))
+    std::vector<const float *> ptr;
+    std::vector<int> sizes;
+    if (n != kTrafficN || !(lq_isa_supported() & (1u << LQ_ISA_AVX512)) || !op_arrays(op, nullptr, ptr, sizes))
         return;
-    for (const Pattern &p : kPatterns) {
-        if (p.op != op)
-            continue;
-        const std::string name = std::string("limit/traffic/") + op_info(op).name + "/f/" + std::to_string(n);
-        benchmark::RegisterBenchmark(name.c_str(), [&p, n](benchmark::State &st) { run_traffic(st, p, n); })
-            ->UseRealTime();
-    }
+    const std::string name = std::string("limit/traffic/") + op_info(op).name + "/f/" + std::to_string(n);
+    benchmark::RegisterBenchmark(name.c_str(), [op, n](benchmark::State &st) { run_traffic(st, op, n); })
+        ->UseRealTime();
 }
 
 } // namespace lqbench
